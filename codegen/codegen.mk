@@ -15,7 +15,7 @@
 
 BUILD       ?= build
 PY          ?= .venv/bin/python
-CFLAGS_CORE ?= -std=c11 -ffp-contract=off -O2 -g -fPIC -Wall -Wextra -Wpedantic -Wundef \
+CFLAGS_CORE ?= -std=c11 -ffp-contract=off -O3 -g -fPIC -Wall -Wextra -Wpedantic -Wundef \
                -Wdouble-promotion -Wfloat-conversion -Werror -Wconversion -Wmissing-prototypes
 CMOCKA_LIBS ?= $(shell pkg-config --libs cmocka)
 

@@ -1,6 +1,6 @@
 """Feature transforms of the action models: the C reference, called through ctypes.
 
-The transforms are defined once, in runtime/src/features/features.c (documented in
+The transforms are defined once, in runtime/src/features/transform.h (documented in
 runtime/include/sr/features.h); training rows are made by that same code, so a model never
 sees features computed differently from the runtime's. A domain adds a transform there, a
 `Transform` entry here, and its actions to `ACTIONS`.

@@ -150,6 +150,12 @@ static void e_cycle(sr_model_t *m, sr_model_node_t *n) { (void)m; n[1].left = 0;
 static void e_self(sr_model_t *m, sr_model_node_t *n) { (void)m; n[1].right = 1; }
 static void e_range(sr_model_t *m, sr_model_node_t *n) { (void)m; n[0].right = 5; }
 static void e_same(sr_model_t *m, sr_model_node_t *n) { (void)m; n[1].right = 2; }
+static void e_left(sr_model_t *m, sr_model_node_t *n)
+{
+    (void)m; /* a binary tree still, but the left child is not the next node */
+    n[0].left = 4;
+    n[0].right = 1;
+}
 static void e_feat(sr_model_t *m, sr_model_node_t *n) { (void)m; n[0].feature = 5; }
 static void e_feat_neg(sr_model_t *m, sr_model_node_t *n) { (void)m; n[0].feature = -2; }
 static void e_thr(sr_model_t *m, sr_model_node_t *n) { (void)m; n[0].threshold = NAN; }
@@ -181,6 +187,7 @@ static void test_validate(void **state)
     expect_invalid("a node its own child", e_self);
     expect_invalid("a child index out of range", e_range);
     expect_invalid("both children the same", e_same);
+    expect_invalid("a left child that is not the next node", e_left);
     expect_invalid("a feature index out of range", e_feat);
     expect_invalid("a negative feature index", e_feat_neg);
     expect_invalid("a NaN threshold", e_thr);

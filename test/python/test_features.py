@@ -33,7 +33,7 @@ def ref_wrap(a):
     return r
 
 
-# ---- The transform's own sin, cos and atan2 (runtime/src/features/features.c) ----------
+# ---- The transform's own sin, cos and atan2 (runtime/src/features/transform.h) ---------
 # The tables and polynomial coefficients are derived here from exact arithmetic (Decimal,
 # Fraction); a test checks that the C literals are these doubles, and another that the
 # functions are within a few ulp of the exact values.
@@ -159,7 +159,7 @@ ATAN2_MUL = [1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0]
 
 
 def ref_sincos(a):
-    """sincos_ of features.c, operation by operation."""
+    """sr_tf_sincos of transform.h, operation by operation."""
     if not abs(a) <= SC_MAX:
         return math.sin(a), math.cos(a)
     kd = (a * SC_16_OVER_PI + ROUND) - ROUND
@@ -175,7 +175,7 @@ def ref_sincos(a):
 
 
 def ref_atan2(y, x):
-    """atan2_ of features.c (finite x, y, not both zero), operation by operation."""
+    """sr_tf_atan2 of transform.h (finite x, y, not both zero), operation by operation."""
     ax, ay = abs(x), abs(y)
     hi = ay if ay > ax else ax
     lo = ax if ay > ax else ay
@@ -355,16 +355,24 @@ def test_action_names():
     assert [a.type for a in features.ACTIONS.values()] == [1, 2, 3]
 
 
+# The transforms are in transform.h, their tables in features.c.
+FEATURES_SRC = ["runtime/src/features/transform.h", "runtime/src/features/features.c"]
+
+
+def _c_source():
+    return "\n".join((ROOT / f).read_text() for f in FEATURES_SRC)
+
+
 def _c_literals(name):
-    """The hex-float literals of the C table `name` in features.c."""
-    src = (ROOT / "runtime/src/features/features.c").read_text()
+    """The hex-float literals of the C table `name` (its definition, in features.c)."""
+    src = (ROOT / FEATURES_SRC[1]).read_text()
     body = re.search(name + r"\[[^=]*=\s*\{(.*?)\n\};", src, re.S).group(1)
     body = re.sub(r"/\*.*?\*/", "", body, flags=re.S)
     return [float.fromhex(v) for v in re.findall(r"-?0x[0-9a-fA-F.]+p[-+]?\d+", body)]
 
 
 def _c_define(name):
-    src = (ROOT / "runtime/src/features/features.c").read_text()
+    src = _c_source()
     return float.fromhex(re.search(r"#define " + name + r" (\S+)", src).group(1))
 
 
@@ -376,7 +384,7 @@ def test_c_tables_are_the_derived_doubles():
                         ("SR_FEATURES_ROUND_", ROUND), ("SR_FEATURES_PI_", PI),
                         ("SR_FEATURES_PI_2_", PI / 2), ("SR_FEATURES_TWO_PI_", 2 * PI)]:
         assert same_bits(_c_define(name), value), name
-    src = (ROOT / "runtime/src/features/features.c").read_text()
+    src = _c_source()
     for v in SIN_C + COS_C:  # the polynomial coefficients, written in the expressions
         assert re.search(re.escape(v.hex().replace("+0x", "0x")) + r"\b", src) or \
             v.hex() in src, v.hex()

@@ -29,7 +29,7 @@
  *   LEAD_POSE_30CM      L = 0.3 m
  * Training chooses each action's transform by cross-validation (docs/models.md).
  *
- * atan2, cos and sin here are the transform's own (features.c: a table and a polynomial
+ * atan2, cos and sin here are the transform's own (transform.h: a table and a polynomial
  * each, within 3 ulp of the exact functions; glibc's only for headings beyond 2^16 rad or
  * infinite distances), so that the runtime and the Python reference of
  * test/python/test_features.py agree bit for bit and a transform takes no libm call. */

@@ -14,8 +14,8 @@
  *   duration = max(y, 0)
  *
  * Leaves hold one linear model each, M5 smoothing already folded in. Nodes are in preorder
- * (children after their parent), which sr_model_validate checks, so a walk ends within
- * n_nodes steps. Nothing allocates; a prediction takes bounded time. */
+ * (children after their parent, the left child next), which sr_model_validate checks, so a
+ * walk ends within n_nodes steps. Nothing allocates; a prediction takes bounded time. */
 #ifndef SR_MODEL_H
 #define SR_MODEL_H
 
@@ -73,7 +73,8 @@ sr_status sr_model_validate(const sr_model_t *m);
  * Python predict reproduces. The model must have passed sr_model_validate. */
 sr_status sr_model_tree_eval(const sr_model_t *m, const double *x, double *y);
 
-/* Features, clamping, tree and the floor at zero, for one action's parameters. */
+/* Features, clamping, tree and the floor at zero, for one action's parameters. The model
+ * must have passed sr_model_validate (sr_model_registry_init validates each). */
 sr_status sr_model_predict_one(const sr_model_t *m, const double *params, int32_t n_params,
                                sr_model_result_t *out);
 

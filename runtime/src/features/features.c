@@ -1,79 +1,13 @@
-/* Feature transforms (sr/features.h).
- *
- * Bits: every operation here is an IEEE operation (+ - * / sqrt, exact fmod, compares) in a
- * fixed order, or a glibc call shared with Python (the rare fallbacks below), so the Python
- * reference in test/python/test_features.py, which transcribes this file operation by
- * operation, reproduces these bits. Compiled without contraction (-ffp-contract=off): no
- * a*b+c is fused.
- *
- * Speed (a lead-pose transform is on the path of every chain prediction, and its time is
- * mostly one long dependency chain: sincos -> lead pose -> atan2 -> wraps -> mirror): no
- * libm call in the common case. atan2_ and sincos_ below are a table lookup and a short
- * polynomial each, within about 2.5 ulp of the exact value (tables and polynomials derived,
- * and their accuracy checked, in test/python/test_features.py). The wrap, the quadrant of
- * atan2 and the mirror select from small tables by comparison bits instead of taking
- * data-dependent branches. The branches left go one way except on inputs the field never
- * makes (headings beyond 2^16 rad, infinite distances, angle differences beyond 3 pi), or
- * resolve early (|dy| > |dx|). */
+/* Feature transforms (sr/features.h): the public entry points, and the tables of
+ * transform.h (where the transforms are, documented). */
 #include "sr/features.h"
 
+#include "transform.h"
 
-#include <math.h>
-#include <stddef.h>
-#include <string.h>
+const double sr_features_wrap_step_[4] = {0.0, SR_FEATURES_TWO_PI_, -SR_FEATURES_TWO_PI_, 0.0};
+const double sr_features_wrap_low_[4] = {-SR_FEATURES_PI_, -SR_FEATURES_PI_, 0.0, 0.0};
 
-/* The double nearest pi, twice and half it (exact): C11 has no M_PI. */
-#define SR_FEATURES_PI_ 0x1.921fb54442d18p+1
-#define SR_FEATURES_TWO_PI_ 0x1.921fb54442d18p+2
-#define SR_FEATURES_PI_2_ 0x1.921fb54442d18p+0
-/* 1.5 * 2^52: (x + M) - M is x rounded to an integer (ties to even) for |x| < 2^51. */
-#define SR_FEATURES_ROUND_ 0x1.8p+52
-
-/* The representation of x: the low bits of x + SR_FEATURES_ROUND_ are the rounded integer. */
-static inline uint64_t bits_of(double x)
-{
-    uint64_t u;
-    memcpy(&u, &x, sizeof u);
-    return u;
-}
-
-/* The wrap of sr/features.h, as specified: fmod, then one correction. */
-static double wrap_fmod(double a)
-{
-    double r = fmod(a, SR_FEATURES_TWO_PI_); /* exact, |r| < 2 pi, sign of a */
-    if (r > SR_FEATURES_PI_)
-        r -= SR_FEATURES_TWO_PI_;
-    else if (r <= -SR_FEATURES_PI_)
-        r += SR_FEATURES_TWO_PI_;
-    return r;
-}
-
-/* The same bits without a data-dependent branch for the angle differences of the field
- * (|a| < 2 pi): a in range is returned as is (a - +0.0 == a, -0.0 included); a > pi gives
- * a - 2 pi and a <= -pi gives a + 2 pi, exact by Sterbenz's lemma when they land in
- * (-pi, pi] (then |a| <= 3 pi < 4 pi), and then what wrap_fmod returns (fmod(a, 2 pi) is a
- * or a -+ 2 pi there, corrected once or not at all). a + 2 pi must also be positive: at
- * a = -2 pi fmod keeps the sign, -0.0, where a + 2 pi is +0.0. Anything else takes
- * wrap_fmod. */
-static const double wrap_step_[4] = {0.0, SR_FEATURES_TWO_PI_, -SR_FEATURES_TWO_PI_, 0.0};
-static const double wrap_low_[4] = {-SR_FEATURES_PI_, -SR_FEATURES_PI_, 0.0, 0.0};
-
-static inline double wrap_(double a)
-{
-    const int i = (a > SR_FEATURES_PI_) | ((a <= -SR_FEATURES_PI_) << 1);
-    const double r = a - wrap_step_[i];
-    if ((r > wrap_low_[i]) & (r <= SR_FEATURES_PI_))
-        return r;
-    return wrap_fmod(a);
-}
-
-double sr_features_wrap(double a)
-{
-    return wrap_(a);
-}
-
-/* sin and cos of j pi/16, j = 0..31, rounded to nearest (exact zeros are +0.0). */
-static const double sincos_tab_[32][2] = {
+const double sr_features_sincos_tab_[32][2] = {
     {0x0.0p+0, 0x1.0000000000000p+0}, /* 0 */
     {0x1.8f8b83c69a60bp-3, 0x1.f6297cff75cb0p-1}, /* 1 */
     {0x1.87de2a6aea963p-2, 0x1.d906bcf328d46p-1}, /* 2 */
@@ -108,10 +42,7 @@ static const double sincos_tab_[32][2] = {
     {-0x1.8f8b83c69a60bp-3, 0x1.f6297cff75cb0p-1}, /* 31 */
 };
 
-/* Polynomial of atan(j/32 + d) for |d| <= 1/64, coefficients of d^0..d^7: interpolation at
- * the Chebyshev nodes (j >= 1); j = 0 is odd, t + t^3 (c3 + c5 t^2 + c7 t^4), so that atan
- * of a tiny t keeps its relative accuracy. */
-static const double atan_tab_[33][8] = {
+const double sr_features_atan_tab_[33][8] = {
     {0x0.0p+0, 0x1.0000000000000p+0, 0x0.0p+0, -0x1.55555555551c7p-2,
      0x0.0p+0, 0x1.99999919a30d7p-3, 0x0.0p+0, -0x1.247cf5095a941p-3}, /* 0/32 */
     {0x1.ffd55bba97624p-6, 0x1.ff801ff801ff8p-1, -0x1.ff005fe0021bcp-6, -0x1.535694c03a36ep-2,
@@ -180,135 +111,22 @@ static const double atan_tab_[33][8] = {
      0x1.cccccc50cccb8p-44, -0x1.999999e0b9511p-6, 0x1.555554c88888bp-6, -0x1.24840fc108106p-7}, /* 32/32 */
 };
 
-/* Range reduction of sincos_: a = k pi/16 + r, |r| <= pi/32 (+ an ulp); pi/16 = C1 + C2 with
- * C1 of 34 significant bits, so k C1 is exact for |k| < 2^19, i.e. |a| <= 2^16. */
-#define SR_SC_16_OVER_PI_ 0x1.45f306dc9c883p+2
-#define SR_SC_C1_ 0x1.921fb54400000p-3
-#define SR_SC_C2_ 0x1.0b4611a626331p-37
-#define SR_SC_MAX_ 0x1p+16
+const double sr_features_atan2_off_[8] = {0.0, SR_FEATURES_PI_2_, SR_FEATURES_PI_,
+                                         SR_FEATURES_PI_2_, -0.0, -SR_FEATURES_PI_2_,
+                                         -SR_FEATURES_PI_, -SR_FEATURES_PI_2_};
 
-/* sin a and cos a, within about 2.5 ulp: table entry (s, c) of the nearest k pi/16 and the
- * Taylor polynomials of sin r (to r^9) and cos r - 1 (to r^8), coefficients the doubles
- * nearest (-1)^n/(2n+1)! and (-1)^n/(2n)!, truncation below 1e-16 for |r| <= pi/32; sin a = s + (c sin r + s (cos r - 1)), cos a = c + (c (cos r - 1) - s sin r).
- * |a| > 2^16 (never a heading): glibc's sin and cos. */
-static void sincos_(double a, double *sn, double *cs)
-{
-    if (!(fabs(a) <= SR_SC_MAX_)) {
-        *sn = sin(a);
-        *cs = cos(a);
-        return;
-    }
-    const double ar = a * SR_SC_16_OVER_PI_ + SR_FEATURES_ROUND_; /* low bits: k mod 2^32 */
-    const double kd = ar - SR_FEATURES_ROUND_;
-    const double *e = sincos_tab_[bits_of(ar) & 31u];
-    const double r = (a - kd * SR_SC_C1_) - kd * SR_SC_C2_;
-    const double r2 = r * r;
-    const double r4 = r2 * r2;
-    const double sr = r + (r * r2) * ((-0x1.5555555555555p-3 + r2 * 0x1.1111111111111p-7) +
-                                      r4 * (-0x1.a01a01a01a01ap-13 + r2 * 0x1.71de3a556c734p-19));
-    const double cm = r2 * ((-0x1.0000000000000p-1 + r2 * 0x1.5555555555555p-5) +
-                            r4 * (-0x1.6c16c16c16c17p-10 + r2 * 0x1.a01a01a01a01ap-16));
-    *sn = e[0] + (e[1] * sr + e[0] * cm);
-    *cs = e[1] + (e[1] * cm - e[0] * sr);
-}
+const double sr_features_atan2_mul_[8] = {1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0};
 
-/* The quadrant of atan2_, by q = [|y| > |x|] + 2 [x < 0] + 4 [sign bit of y]: the result is
- * off[q] + mul[q] a, a = atan(min/max) in [0, pi/4] (one rounding; off[q] +0.0 or -0.0 keeps
- * the sign of a zero: atan2(-0.0, 1) = -0.0). */
-static const double atan2_off_[8] = {0.0, SR_FEATURES_PI_2_, SR_FEATURES_PI_, SR_FEATURES_PI_2_,
-                                     -0.0, -SR_FEATURES_PI_2_, -SR_FEATURES_PI_,
-                                     -SR_FEATURES_PI_2_};
-static const double atan2_mul_[8] = {1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0};
-
-/* atan2(y, x) for finite x, y, not both zero, within about 2.5 ulp, with glibc's values on
- * the axes (+-0, +-pi/2, +-pi, signed zeros). t = min/max of |x|, |y| in [0, 1]; atan t from
- * the table polynomial of the nearest j/32 (d = t - j/32 is exact), in Estrin's order; then
- * the quadrant. GCC compiles the min/max to a branch, which resolves at once (a select
- * through the integer registers measured slower). */
-static inline double atan2_(double y, double x)
-{
-    const double ax = fabs(x), ay = fabs(y);
-    const double hi = ay > ax ? ay : ax;
-    const double lo = ay > ax ? ax : ay;
-    const int q = (ay > ax) | ((x < 0.0) << 1) | ((signbit(y) != 0) << 2);
-    const double t = lo / hi;
-    const double tr = t * 32.0 + SR_FEATURES_ROUND_; /* low bits: round(32 t) */
-    const double kd = tr - SR_FEATURES_ROUND_;
-    const double *c = atan_tab_[bits_of(tr) & 63u];
-    const double d = t - kd * 0x1p-5;
-    const double d2 = d * d;
-    const double d4 = d2 * d2;
-    const double a = ((c[0] + c[1] * d) + d2 * (c[2] + c[3] * d)) +
-                     d4 * ((c[4] + c[5] * d) + d2 * (c[6] + c[7] * d));
-    return atan2_off_[q] + atan2_mul_[q] * a;
-}
-
-static const double sign_of_[2] = {1.0, -1.0};
-
-/* The pose-to-pose transform of a displacement (dx, dy) from a start heading phi to a goal
- * heading phig. */
-static inline void pose_to_pose(double dx, double dy, double phi, double phig, double vtra,
-                                double vtrag, double out[SR_FEATURES_MAX])
-{
-    const double dist = sqrt(dx * dx + dy * dy);
-    /* Without a displacement there is no approach direction: take the heading. A finite
-     * dist bounds dx and dy; an infinite one (|dx| beyond 1e154) takes glibc's atan2. */
-    double theta = phi;
-    if (dist > 0.0)
-        theta = isfinite(dist) ? atan2_(dy, dx) : atan2(dy, dx);
-    double a_goal = wrap_(theta - phi);
-    double a_at_goal = wrap_(phig - theta);
-    /* Mirror about the start-goal line: both angles change sign, the duration does not.
-     * The spec: mirror when a_goal < 0, or a_goal is 0 or pi and a_at_goal < 0; then negate
-     * and wrap both (-pi, the mirror of pi, is pi again). The same bits: a_goal flips when
-     * negative, or zero with a_at_goal < 0; a_at_goal flips when mirrored and not pi (and
-     * a_at_goal == pi is not negative). Multiplying by +-1.0 is exact, signed zeros too. */
-    const int neg = a_goal < 0.0;
-    const int at_neg = a_at_goal < 0.0;
-    const int zero = a_goal == 0.0;
-    const int flip_goal = neg | (zero & at_neg);
-    const int flip_at = (neg & (a_at_goal != SR_FEATURES_PI_)) |
-                        ((zero | (a_goal == SR_FEATURES_PI_)) & at_neg);
-    a_goal *= sign_of_[flip_goal];
-    a_at_goal *= sign_of_[flip_at];
-    out[SR_FEATURES_P2P_DIST] = dist;
-    out[SR_FEATURES_P2P_A_GOAL] = a_goal;
-    out[SR_FEATURES_P2P_A_AT_GOAL] = a_at_goal;
-    out[SR_FEATURES_P2P_VTRA] = vtra;
-    out[SR_FEATURES_P2P_VTRAG] = vtrag;
-}
-
-/* The lead of a lead-pose kind; 0 for pose_to_pose, negative for an unknown kind. */
-static double lead_of(int32_t kind)
-{
-    switch (kind) {
-    case SR_FEATURES_POSE_TO_POSE: return 0.0;
-    case SR_FEATURES_LEAD_POSE_50CM: return 0.5;
-    case SR_FEATURES_LEAD_POSE_30CM: return 0.3;
-    default: return -1.0;
-    }
-}
-
-/* The pose-to-pose transform towards the goal moved back by `lead` along phig:
- * q = (xg - lead cos phig, yg - lead sin phig). */
-static void lead_pose(const double p[SR_FEATURES_P2P_N_PARAMS], double lead,
-                      double out[SR_FEATURES_MAX])
-{
-    double s, c;
-    sincos_(p[6], &s, &c);
-    const double qx = p[4] - lead * c;
-    const double qy = p[5] - lead * s;
-    pose_to_pose(qx - p[0], qy - p[1], p[2], p[6], p[3], p[7], out);
-}
+const double sr_features_sign_of_[2] = {1.0, -1.0};
 
 int32_t sr_features_count(int32_t kind)
 {
-    return lead_of(kind) >= 0.0 ? SR_FEATURES_P2P_N : 0;
+    return sr_tf_lead_of(kind) >= 0.0 ? SR_FEATURES_P2P_N : 0;
 }
 
 int32_t sr_features_n_params(int32_t kind)
 {
-    return lead_of(kind) >= 0.0 ? SR_FEATURES_P2P_N_PARAMS : 0;
+    return sr_tf_lead_of(kind) >= 0.0 ? SR_FEATURES_P2P_N_PARAMS : 0;
 }
 
 const char *sr_features_name(int32_t kind)
@@ -324,20 +142,10 @@ const char *sr_features_name(int32_t kind)
 sr_status sr_features_compute(int32_t kind, const double *params, int32_t n_params,
                               double out[SR_FEATURES_MAX])
 {
-    if (params == NULL || out == NULL)
-        return SR_E_ARG;
-    const double lead = lead_of(kind);
-    if (lead < 0.0)
-        return SR_E_ARG;
-    if (n_params != SR_FEATURES_P2P_N_PARAMS)
-        return SR_E_PARAM_COUNT;
-    for (int32_t i = 0; i < SR_FEATURES_P2P_N_PARAMS; ++i)
-        if (!isfinite(params[i]))
-            return SR_E_NOT_FINITE;
-    if (kind == SR_FEATURES_POSE_TO_POSE)
-        pose_to_pose(params[4] - params[0], params[5] - params[1], params[2], params[6],
-                     params[3], params[7], out);
-    else
-        lead_pose(params, lead, out);
-    return SR_OK;
+    return sr_tf_compute(kind, params, n_params, out);
+}
+
+double sr_features_wrap(double a)
+{
+    return sr_tf_wrap(a);
 }

@@ -6,6 +6,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "../features/transform.h"
+
 static int all_finite(const double *v, int32_t n)
 {
     for (int32_t i = 0; i < n; ++i)
@@ -45,8 +47,9 @@ sr_status sr_model_validate(const sr_model_t *m)
         } else {
             if (n->feature < 0 || n->feature >= nf || !isfinite(n->threshold))
                 return SR_E_CONFIG;
-            if (n->left <= i || n->right <= i || n->left >= m->n_nodes ||
-                n->right >= m->n_nodes || n->left == n->right)
+            /* The walk takes the left child as the next node (preorder); left is kept in
+             * the table for readers and checked here. */
+            if (n->left != i + 1 || n->right <= n->left || n->right >= m->n_nodes)
                 return SR_E_CONFIG;
         }
     }
@@ -56,23 +59,28 @@ sr_status sr_model_validate(const sr_model_t *m)
     return SR_OK;
 }
 
-sr_status sr_model_tree_eval(const sr_model_t *m, const double *x, double *y)
+/* The walk and the leaf's dot product. The table must have passed sr_model_validate: then
+ * every step moves to a later node (left is next, right beyond it), so the walk ends at a
+ * leaf within n_nodes steps without counting them. */
+static inline double tree_eval_(const sr_model_t *m, const double *x)
 {
-    if (m == NULL || x == NULL || y == NULL)
-        return SR_E_ARG;
     const sr_model_node_t *nodes = m->nodes;
     int32_t i = 0;
-    /* Bounded by n_nodes even for a table that skipped validation. */
-    for (int32_t steps = 0; nodes[i].feature != SR_MODEL_LEAF; ++steps) {
-        if (steps >= m->n_nodes)
-            return SR_E_CONFIG;
-        i = x[nodes[i].feature] <= nodes[i].threshold ? nodes[i].left : nodes[i].right;
-    }
+    int32_t f;
+    while ((f = nodes[i].feature) != SR_MODEL_LEAF)
+        i = x[f] <= nodes[i].threshold ? i + 1 : nodes[i].right;
     const double *c = m->coef + (ptrdiff_t)nodes[i].leaf * (m->n_features + 1);
     double acc = c[0];
     for (int32_t k = 0; k < m->n_features; ++k)
         acc += c[k + 1] * x[k];
-    *y = acc;
+    return acc;
+}
+
+sr_status sr_model_tree_eval(const sr_model_t *m, const double *x, double *y)
+{
+    if (m == NULL || x == NULL || y == NULL)
+        return SR_E_ARG;
+    *y = tree_eval_(m, x);
     return SR_OK;
 }
 
@@ -81,8 +89,8 @@ sr_status sr_model_predict_one(const sr_model_t *m, const double *params, int32_
 {
     if (m == NULL || params == NULL || out == NULL)
         return SR_E_ARG;
-    double x[SR_FEATURES_MAX];
-    sr_status s = sr_features_compute(m->transform, params, n_params, x);
+    double x[SR_FEATURES_MAX] = {0.0}; /* the transform writes n_features of them */
+    const sr_status s = sr_tf_compute(m->transform, params, n_params, x);
     if (s != SR_OK)
         return s;
     uint32_t mask = 0;
@@ -95,10 +103,7 @@ sr_status sr_model_predict_one(const sr_model_t *m, const double *params, int32_
             mask |= 1u << k;
         }
     }
-    double y;
-    s = sr_model_tree_eval(m, x, &y);
-    if (s != SR_OK)
-        return s;
+    const double y = tree_eval_(m, x);
     /* A linear leaf can dip below zero at a corner of its cell; a negative duration would
      * be a free lunch for the refinement's optimiser. */
     out->duration = y > 0.0 ? y : 0.0;
