@@ -5,7 +5,7 @@
 #   make test-runtime   cmocka tests, the no-heap check on the core, the tests under valgrind
 
 RT_BUILD      := $(BUILD)/runtime
-RT_MODULES    := status config clock log chain actions exec features model
+RT_MODULES    := status config clock log chain actions exec features model refine
 # The generated action models (runtime/models/, `make models`) are part of the core.
 RT_MODEL_SRCS := $(sort $(wildcard runtime/models/*.c))
 RT_CORE_SRCS  := $(sort $(foreach m,$(RT_MODULES),$(wildcard runtime/src/$(m)/*.c)))

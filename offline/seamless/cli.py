@@ -115,8 +115,9 @@ def _parser():
 
     e = verbs.add_parser("episode", help="run one scenario file (simulator + runtime over LCM)")
     e.add_argument("scenario", help="scenario JSON file")
-    e.add_argument("--mode", choices=["default"], default="default",
-                   help="how free parameters are filled (default: as a naive controller)")
+    e.add_argument("--mode", choices=["default", "greedy", "refined"], default="default",
+                   help="how free parameters are filled: default (a naive controller), greedy "
+                   "(each action for itself), refined (for the whole chain)")
     e.add_argument("--json", action="store_true", help="print the episode as JSON")
     e.add_argument("--log", help="write the execution events to this LCM log file")
     e.set_defaults(func=_cmd_episode)

@@ -10,7 +10,8 @@ from . import soccer
 from .runtime_lib import status_name, status_text
 from .session import max_ticks, reset_message
 
-MODES = {"default": 0}
+# chain_t.MODE_*: how the runtime fills the free parameters (docs/refinement.md).
+MODES = {"default": 0, "greedy": 1, "refined": 2}
 # Success is judged by the plant, not by the runtime: the ball must end near the goal.
 BALL_GOAL_TOLERANCE = 0.30   # [m]
 
@@ -38,12 +39,35 @@ def _action_json(ev, chain_action):
         "param_ids": {names[i]: ev.param_id[i] for i in range(n)},
         "free": free,
         "predicted_duration": ev.predicted_duration if ev.predicted_duration >= 0 else None,
+        "refinement": {
+            "status": status_name(ev.refine_status),
+            "free_values": ev.refine_n_vars,
+            "evaluations": ev.refine_evals,
+            "wall_time": ev.refine_wall_us * 1e-6,
+            "predicted_at_start": ev.refine_cost_start if ev.refine_n_vars else None,
+            "predicted_chosen": ev.refine_cost if ev.refine_n_vars else None,
+        },
         "executed_duration": ev.executed_duration,
         "start_tick": ev.start_tick,
         "end_tick": ev.end_tick,
         "status": status_name(ev.status),
         "status_text": status_text(ev.status),
     }
+
+
+def _unique_free(actions):
+    seen, out = set(), []
+    for a in actions:
+        for f in a["free"]:
+            if f["id"] not in seen:
+                seen.add(f["id"])
+                out.append(dict(f, action=a["name"]))
+    return out
+
+
+def _predicted_total(actions):
+    p = [a["predicted_duration"] for a in actions]
+    return None if not p or any(v is None for v in p) else sum(p)
 
 
 def summarise(scenario, mode, chain, trace, log_path=None):
@@ -65,7 +89,9 @@ def summarise(scenario, mode, chain, trace, log_path=None):
         "domain": scenario.domain,
         "mode": mode,
         "actions": actions,
-        "free_parameters": [f for a in actions for f in a["free"]],
+        # One entry per free id, from the action that chose it (the next one starts from
+        # the measured state, which it reports as executed).
+        "free_parameters": _unique_free(actions),
         "total_executed_duration": sum(a["executed_duration"] for a in actions),
         "success": success,
         "ball_final": None if final is None else {"x": final.ball_x, "y": final.ball_y},
@@ -73,7 +99,11 @@ def summarise(scenario, mode, chain, trace, log_path=None):
         "runtime_state": None if trace.final_status is None else int(trace.final_status.state),
         "timed_out": trace.timed_out,
         "ticks": 0 if final is None else int(final.tick),
-        "refinement_wall_time": None,   # default mode does not refine
+        "predicted_total_duration": _predicted_total(actions),
+        "refinement_wall_time": None if mode == "default" else
+        sum(a["refinement"]["wall_time"] for a in actions),
+        "refinement_evaluations": None if mode == "default" else
+        sum(a["refinement"]["evaluations"] for a in actions),
         "wall_time": trace.wall_time,
         "log": None if log_path is None else str(log_path),
     }

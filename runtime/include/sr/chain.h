@@ -22,7 +22,9 @@ extern "C" {
 
 /* How free parameters are filled; values equal chain_t.MODE_*. */
 typedef enum {
-    SR_CHAIN_MODE_DEFAULT = 0 /* as a naive controller would: docs/runtime.md */
+    SR_CHAIN_MODE_DEFAULT = 0, /* as a naive controller would: docs/runtime.md */
+    SR_CHAIN_MODE_GREEDY = 1,  /* each action's free values for its own predicted duration */
+    SR_CHAIN_MODE_REFINED = 2  /* all free values for the chain's predicted duration */
 } sr_chain_mode;
 
 typedef struct {
@@ -53,6 +55,7 @@ typedef struct {
 
     /* Written by sr_chain_validate / sr_chain_fill; read-only for the application. */
     bool valid, filled;
+    int32_t mode;     /* sr_chain_mode given to sr_chain_fill */
     int32_t n_values, n_free;
     sr_chain_value_t values[SR_MAX_VALUES];
     uint8_t slot[SR_MAX_ACTIONS][SR_MAX_PARAMS_PER_ACTION]; /* index into values */
@@ -78,7 +81,10 @@ sr_status sr_chain_add(sr_chain_t *chain, const sr_chain_action_t *action);
  * and sets err_action / err_param. On SR_OK, `values` and `slot` hold the shared ids. */
 sr_status sr_chain_validate(sr_chain_t *chain);
 
-/* Chooses every free value (SR_E_LIFECYCLE if not validated, SR_E_MODE if unknown mode). */
+/* Chooses every free value by the default rule and records the mode (SR_E_LIFECYCLE if
+ * not validated, SR_E_MODE if unknown mode). In greedy and refined mode these values are
+ * the refiner's start point: the executor refines them as each action starts
+ * (sr/refine.h). */
 sr_status sr_chain_fill(sr_chain_t *chain, int32_t mode);
 
 /* The resolved parameter values of one action (SR_E_LIFECYCLE if not filled). */

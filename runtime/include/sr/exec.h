@@ -5,7 +5,13 @@
  * same tick, so the command of that tick already comes from the next controller and the
  * robot does not stop between actions. An action binds its start parameters (x, y, phi,
  * vtra) from the measured state when it starts. After the last action, or on a failure,
- * the command is zero. Time comes only from the injected clock. */
+ * the command is zero. Time comes only from the injected clock.
+ *
+ * Refinement (sr/refine.h): with models set (sr_exec_set_models), a chain filled in greedy
+ * or refined mode is refined as each action starts, from the measured state, before the
+ * action's first command; the event of the action reports it. Without models, or when an
+ * action has no model, the action runs on the values it has (the default fill, or an
+ * earlier refinement) and its event says why (refine_status). */
 #ifndef SR_EXEC_H
 #define SR_EXEC_H
 
@@ -17,6 +23,8 @@
 #include "sr/clock.h"
 #include "sr/config.h"
 #include "sr/log.h"
+#include "sr/model.h"
+#include "sr/refine.h"
 #include "sr/status.h"
 
 #ifdef __cplusplus
@@ -39,11 +47,19 @@ typedef struct {
     int32_t param_id[SR_MAX_PARAMS_PER_ACTION];
     bool is_free[SR_MAX_PARAMS_PER_ACTION];
     double param[SR_MAX_PARAMS_PER_ACTION];  /* executed: measured start, filled goal */
-    double predicted_duration;               /* [s], negative: no model predicted it */
+    double predicted_duration;               /* [s] at the start, from the values executed;
+                                                negative: no model predicted it */
     double executed_duration;                /* (end_tick - start_tick) * dt [s] */
     int64_t start_tick, end_tick;
     int64_t start_us, end_us;                /* clock time */
     sr_status status;                        /* SR_OK: post-condition held */
+    /* The refinement run as this action started (greedy or refined mode). */
+    sr_status refine_status;                 /* SR_OK, or why it did not run */
+    int32_t refine_n_vars;                   /* free values it chose */
+    int64_t refine_evals;
+    int64_t refine_wall_us;                  /* wall time (the wall clock of set_models) */
+    double refine_cost_start, refine_cost;   /* predicted duration of the actions it
+                                                covered, at the start point and chosen [s] */
 } sr_exec_event_t;
 
 typedef void (*sr_exec_event_fn)(void *ctx, const sr_exec_event_t *event);
@@ -65,12 +81,28 @@ typedef struct {
     sr_actions_t ctl;
     int64_t start_tick, start_us;
     sr_actions_cmd_t last_cmd;
+
+    /* Refinement: set by sr_exec_set_models; the last run's result, for the event. */
+    const sr_model_registry_t *models;
+    const sr_clock_t *wall;
+    sr_refine_opts_t refine_opts;
+    sr_refine_work_t refine_work;
+    sr_refine_problem_t refine_problem;
+    sr_refine_result_t refine_result;
+    sr_status refine_status;
+    double predicted;                        /* of the current action */
 } sr_exec_t;
 
 /* cfg must pass sr_config_validate (checked: SR_E_CONFIG); clock must outlive exec;
  * on_event and log may be NULL. */
 sr_status sr_exec_init(sr_exec_t *exec, const sr_config_t *cfg, const sr_clock_t *clock,
                        sr_exec_event_fn on_event, void *event_ctx, const sr_log_t *log);
+
+/* The action models for predictions and refinement, the refiner's options, and the wall
+ * clock that bounds it (the injected clock is plant time). models and wall must outlive
+ * exec; models NULL turns refinement off. SR_E_CONFIG for options that do not validate. */
+sr_status sr_exec_set_models(sr_exec_t *exec, const sr_model_registry_t *models,
+                             const sr_refine_opts_t *opts, const sr_clock_t *wall);
 
 /* Copies a validated and filled chain (SR_E_LIFECYCLE otherwise) and replaces any chain
  * that was running, without an event for it. */

@@ -20,6 +20,8 @@ _Static_assert(SR_ACTIONS_GOTO_POSE == SRMSG_ACTION_T_ACTION_GOTO_POSE, "ACTION_
 _Static_assert(SR_ACTIONS_APPROACH_BALL == SRMSG_ACTION_T_ACTION_APPROACH_BALL, "ACTION_APPROACH");
 _Static_assert(SR_ACTIONS_DRIBBLE_BALL == SRMSG_ACTION_T_ACTION_DRIBBLE_BALL, "ACTION_DRIBBLE");
 _Static_assert(SR_CHAIN_MODE_DEFAULT == SRMSG_CHAIN_T_MODE_DEFAULT, "MODE_DEFAULT");
+_Static_assert(SR_CHAIN_MODE_GREEDY == SRMSG_CHAIN_T_MODE_GREEDY, "MODE_GREEDY");
+_Static_assert(SR_CHAIN_MODE_REFINED == SRMSG_CHAIN_T_MODE_REFINED, "MODE_REFINED");
 
 /* Decode targets: fixed-size, so static storage suffices (one bridge per process). */
 static srmsg_state_t rx_state;
@@ -148,6 +150,12 @@ static void on_event(void *ctx, const sr_exec_event_t *ev)
         .name = (char *)(uintptr_t)ev->name, /* encode only reads it */
         .n_params = ev->n_params,
         .predicted_duration = ev->predicted_duration,
+        .refine_status = ev->refine_status,
+        .refine_n_vars = ev->refine_n_vars,
+        .refine_evals = ev->refine_evals,
+        .refine_wall_us = ev->refine_wall_us,
+        .refine_cost_start = ev->refine_cost_start,
+        .refine_cost = ev->refine_cost,
         .executed_duration = ev->executed_duration,
         .start_tick = ev->start_tick,
         .end_tick = ev->end_tick,

@@ -9,9 +9,12 @@
 #include <lcm/lcm.h>
 
 #include "sr/bridge.h"
+#include "sr/model.h"
+#include "sr/refine.h"
+#include "sr_models.h"
 
 static volatile sig_atomic_t quit;
-static sr_bridge_t bridge; /* ~10 kB: static, not on the stack */
+static sr_bridge_t bridge; /* ~40 kB (the refiner's workspace): static, not on the stack */
 
 /* The LCM instances: `bus` (--lcm) carries SR_CHAIN in and SR_EXEC, SR_RT_STATUS out;
  * `state` receives SR_STATE and `cmd` only publishes SR_CMD (so LCM never opens a receive
@@ -58,6 +61,21 @@ static void destroy_lcms(lcm_set_t *l)
     l->bus = l->state = l->cmd = NULL;
 }
 
+/* The refiner's deadline is wall time; the executor's own clock is plant time. */
+static int64_t wall_clock_now(void *ctx)
+{
+    (void)ctx;
+    return wall_us();
+}
+
+/* A whole decimal int64 >= lo, or -1 (then usage). */
+static long long parse_count(const char *s, long long lo)
+{
+    char *end = NULL;
+    const long long v = strtoll(s, &end, 10);
+    return (end == s || *end != '\0' || v < lo) ? -1 : v;
+}
+
 static void on_message(const lcm_recv_buf_t *rbuf, const char *channel, void *ctx)
 {
     sr_bridge_handle(ctx, channel, rbuf->data, rbuf->data_size, wall_us());
@@ -73,11 +91,16 @@ static void log_stderr(void *ctx, sr_log_level level, const char *msg)
 static void usage(FILE *f)
 {
     fprintf(f, "usage: sr_runtime [--lcm URL] [--lcm-state URL] [--lcm-cmd URL] [--suffix S]\n"
-               "                  [--quiet]\n"
+               "                  [--refine-strategy compass|ga] [--refine-evals N]\n"
+               "                  [--refine-deadline-us N] [--refine-seed N] [--quiet]\n"
                "  --lcm URL     LCM provider (default: LCM's default, udpm)\n"
                "  --lcm-state URL  receive SR_STATE there instead (default: --lcm)\n"
                "  --lcm-cmd URL    publish SR_CMD there instead (default: --lcm)\n"
                "  --suffix S    appended to every channel name\n"
+               "  --refine-strategy  optimiser of greedy and refined chains (default compass)\n"
+               "  --refine-evals N   evaluation budget of one refinement (default 20000)\n"
+               "  --refine-deadline-us N  wall-time bound of one refinement (default 20000)\n"
+               "  --refine-seed N    the refiner's seed (default 1)\n"
                "  --quiet       no log output\n"
                "Runs chains from SR_CHAIN against states on SR_STATE (docs/protocol.md).\n");
 }
@@ -86,6 +109,8 @@ int main(int argc, char **argv)
 {
     const char *url = NULL, *state_url = NULL, *cmd_url = NULL, *suffix = "";
     int quiet = 0;
+    sr_refine_opts_t ropts;
+    sr_refine_opts_default(&ropts);
     for (int i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--lcm") == 0 && i + 1 < argc) {
             url = argv[++i];
@@ -95,6 +120,31 @@ int main(int argc, char **argv)
             cmd_url = argv[++i];
         } else if (strcmp(argv[i], "--suffix") == 0 && i + 1 < argc) {
             suffix = argv[++i];
+        } else if (strcmp(argv[i], "--refine-strategy") == 0 && i + 1 < argc) {
+            const char *v = argv[++i];
+            if (strcmp(v, "compass") == 0) {
+                ropts.strategy = SR_REFINE_COMPASS;
+            } else if (strcmp(v, "ga") == 0) {
+                ropts.strategy = SR_REFINE_GA;
+            } else {
+                fprintf(stderr, "sr_runtime: --refine-strategy: %s is not compass or ga\n", v);
+                return 2;
+            }
+        } else if ((strcmp(argv[i], "--refine-evals") == 0 ||
+                    strcmp(argv[i], "--refine-deadline-us") == 0 ||
+                    strcmp(argv[i], "--refine-seed") == 0) && i + 1 < argc) {
+            const char *opt = argv[i];
+            const long long v = parse_count(argv[++i], strcmp(opt, "--refine-seed") != 0);
+            if (v < 0) {
+                fprintf(stderr, "sr_runtime: %s: %s is not a count\n", opt, argv[i]);
+                return 2;
+            }
+            if (strcmp(opt, "--refine-evals") == 0)
+                ropts.max_evals = v;
+            else if (strcmp(opt, "--refine-deadline-us") == 0)
+                ropts.deadline_us = v;
+            else
+                ropts.seed = (uint64_t)v;
         } else if (strcmp(argv[i], "--quiet") == 0) {
             quiet = 1;
         } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
@@ -126,6 +176,19 @@ int main(int argc, char **argv)
     const sr_status st = sr_bridge_init(&bridge, suffix, publish, &lcms, &log, wall_us());
     if (st != SR_OK) {
         fprintf(stderr, "sr_runtime: %s\n", sr_status_str(st));
+        destroy_lcms(&lcms);
+        return 1;
+    }
+    /* The generated action models (runtime/models/), for predictions and refinement. */
+    static sr_model_registry_t models;
+    static sr_clock_t wall;
+    sr_status ms = sr_model_registry_init(&models, sr_models_all, SR_MODELS_COUNT);
+    if (ms == SR_OK)
+        ms = sr_clock_init(&wall, wall_clock_now, NULL);
+    if (ms == SR_OK)
+        ms = sr_exec_set_models(&bridge.exec, &models, &ropts, &wall);
+    if (ms != SR_OK) {
+        fprintf(stderr, "sr_runtime: models or refiner options: %s\n", sr_status_str(ms));
         destroy_lcms(&lcms);
         return 1;
     }

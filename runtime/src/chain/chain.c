@@ -13,6 +13,7 @@ static void clear_derived(sr_chain_t *chain)
 {
     chain->valid = false;
     chain->filled = false;
+    chain->mode = SR_CHAIN_MODE_DEFAULT;
     chain->n_values = 0;
     chain->n_free = 0;
     chain->err_action = -1;
@@ -171,8 +172,10 @@ sr_status sr_chain_fill(sr_chain_t *chain, int32_t mode)
         return SR_E_ARG;
     if (!chain->valid)
         return SR_E_LIFECYCLE;
-    if (mode != SR_CHAIN_MODE_DEFAULT)
+    if (mode != SR_CHAIN_MODE_DEFAULT && mode != SR_CHAIN_MODE_GREEDY &&
+        mode != SR_CHAIN_MODE_REFINED)
         return SR_E_MODE;
+    chain->mode = mode;
 
     /* Generic rule: a speed goes as fast as its range allows, anything else takes the
      * middle. A range open on one side (only bound uses elsewhere cannot leave that) is
