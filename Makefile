@@ -77,6 +77,7 @@ include runtime/runtime.mk
 include codegen/codegen.mk
 include sim/sim.mk
 include test/test.mk
+include runtime/cross/cross.mk
 
 .PHONY: all
 all: lcm runtime sim

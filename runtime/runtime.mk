@@ -53,7 +53,7 @@ $(RT_BIN): $(RT_MAIN_OBJ) $(RT_BRIDGE_OBJ) $(RT_CORE_LIB) $(LCM_LIB)
 
 # ---- tests ----------------------------------------------------------------------------
 RT_TEST_DIR   := test/unit
-RT_TESTS      := status config chain actions exec bridge
+RT_TESTS      := status config chain actions exec exec_refine bridge
 RT_TEST_BINS  := $(foreach t,$(RT_TESTS),$(RT_BUILD)/test/test_$(t))
 RT_TEST_CFLAGS := $(CFLAGS_BASE) $(RT_INC) -I$(RT_TEST_DIR) -MMD -MP
 RT_PLANT_OBJ  := $(RT_BUILD)/test/plant.o

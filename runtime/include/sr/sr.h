@@ -8,6 +8,9 @@
 #include "sr/log.h"
 #include "sr/chain.h"
 #include "sr/actions.h"
+#include "sr/features.h"
+#include "sr/model.h"
+#include "sr/refine.h"
 #include "sr/exec.h"
 
 #endif /* SR_SR_H */

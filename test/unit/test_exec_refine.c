@@ -1,0 +1,226 @@
+/* Executor with refinement: greedy and refined chains are refined from the measured state
+ * as each action starts, with the shipped models; the events report it; a chain whose
+ * models are missing runs on its default values and says why; bad options are refused. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "plant.h"
+#include "sr/sr.h"
+#include "sr_models.h"
+
+#define PI 3.14159265358979323846
+#define MAX_EVENTS 8
+#define MAX_TICKS 4000
+
+typedef struct {
+    int n;
+    sr_exec_event_t ev[MAX_EVENTS];
+} events_t;
+
+static void record(void *ctx, const sr_exec_event_t *e)
+{
+    events_t *evs = ctx;
+    if (evs->n < MAX_EVENTS)
+        evs->ev[evs->n++] = *e;
+}
+
+static sr_chain_param_t bound(int32_t id, double v)
+{
+    return (sr_chain_param_t){.id = id, .is_free = false, .value = v};
+}
+
+static sr_chain_param_t range(int32_t id, double lo, double hi)
+{
+    return (sr_chain_param_t){.id = id, .is_free = true, .lo = lo, .hi = hi};
+}
+
+/* Robot at (0, 0) heading 0, ball at (3, 1), dribble it to (1, 3) facing 2.6 rad: the
+ * paper's Figure 1, where the default heading (ball to goal) is far from the best. */
+static void soccer_chain(sr_chain_t *c, int32_t mode)
+{
+    sr_chain_reset(c);
+    const sr_chain_action_t a = {
+        .type = SR_ACTIONS_APPROACH_BALL, .n_params = 8,
+        .params = {bound(1, 0), bound(2, 0), bound(3, 0), bound(4, 0), bound(11, 3),
+                   bound(12, 1), range(13, -PI, PI), range(14, 0, 0.3)}};
+    const sr_chain_action_t d = {
+        .type = SR_ACTIONS_DRIBBLE_BALL, .n_params = 8,
+        .params = {bound(11, 3), bound(12, 1), range(13, -PI, PI), range(14, 0, 0.3),
+                   bound(21, 1), bound(22, 3), bound(23, 2.6), bound(24, 0)}};
+    sr_chain_add(c, &a);
+    sr_chain_add(c, &d);
+    assert_int_equal(sr_chain_validate(c), SR_OK);
+    assert_int_equal(sr_chain_fill(c, mode), SR_OK);
+}
+
+typedef struct {
+    events_t events;
+    sr_status status;
+    int n_ticks;
+} episode_t;
+
+static sr_model_registry_t models;
+
+static void run(int32_t mode, bool with_models, episode_t *out)
+{
+    static sr_exec_t exec;
+    static sr_chain_t chain;
+    sr_config_t cfg;
+    sr_config_default(&cfg);
+    soccer_chain(&chain, mode);
+    sr_clock_manual_t manual;
+    sr_clock_t clock;
+    sr_clock_init_manual(&clock, &manual, 0);
+    memset(out, 0, sizeof *out);
+    assert_int_equal(sr_exec_init(&exec, &cfg, &clock, record, &out->events, NULL), SR_OK);
+    /* No wall clock: the budget alone ends each refinement, so runs are reproducible. */
+    assert_int_equal(sr_exec_set_models(&exec, with_models ? &models : NULL, NULL, NULL), SR_OK);
+    assert_int_equal(sr_exec_load(&exec, &chain), SR_OK);
+    plant_t p;
+    plant_init(&p, 0, 0, 0, 0, 3, 1);
+    for (int k = 0; k < MAX_TICKS; ++k) {
+        sr_clock_manual_set(&manual, (int64_t)k * SR_CONTROL_PERIOD_US);
+        sr_actions_state_t s;
+        plant_state(&p, &s);
+        sr_actions_cmd_t cmd;
+        out->status = sr_exec_step(&exec, &s, k, &cmd);
+        out->n_ticks = k + 1;
+        if (out->status != SR_OK)
+            break;
+        plant_step(&p, &cmd, cfg.dt);
+    }
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    return sr_model_registry_init(&models, sr_models_all, SR_MODELS_COUNT) == SR_OK ? 0 : -1;
+}
+
+static double total(const episode_t *e)
+{
+    return (double)(e->events.ev[e->events.n - 1].end_tick - e->events.ev[0].start_tick) * 0.01;
+}
+
+static void test_refined_chain(void **state)
+{
+    (void)state;
+    static episode_t def, ref;
+    run(SR_CHAIN_MODE_DEFAULT, true, &def);
+    run(SR_CHAIN_MODE_REFINED, true, &ref);
+    assert_int_equal(def.status, SR_DONE);
+    assert_int_equal(ref.status, SR_DONE);
+    assert_int_equal(ref.events.n, 2);
+    const sr_exec_event_t *a = &ref.events.ev[0], *d = &ref.events.ev[1];
+    /* Before the approach: both free values, for the sum of both models. */
+    assert_int_equal(a->refine_status, SR_OK);
+    assert_int_equal(a->refine_n_vars, 2);
+    assert_true(a->refine_evals > 1);
+    assert_true(a->refine_cost <= a->refine_cost_start);
+    /* The approach's predicted duration is the model's on the values executed. */
+    assert_true(a->predicted_duration > 0.0 && a->predicted_duration < a->refine_cost);
+    /* The chosen values are inside their ranges and were executed. */
+    assert_true(a->param[SR_ACTIONS_P_VTRAG] >= 0.0 && a->param[SR_ACTIONS_P_VTRAG] <= 0.3);
+    assert_true(fabs(a->param[SR_ACTIONS_P_PHIG]) <= PI);
+    /* Before the dribble its start is measured: nothing left to choose. */
+    assert_int_equal(d->refine_status, SR_OK);
+    assert_int_equal(d->refine_n_vars, 0);
+    assert_true(d->predicted_duration > 0.0);
+    /* Default mode reports predictions but refines nothing. */
+    assert_int_equal(def.events.ev[0].refine_n_vars, 0);
+    assert_int_equal(def.events.ev[0].refine_evals, 0);
+    assert_true(def.events.ev[0].predicted_duration > 0.0);
+    /* The refined heading predicts a shorter chain than the default one, and the ball
+     * still gets there. */
+    assert_true(a->refine_cost < def.events.ev[0].predicted_duration +
+                                     def.events.ev[1].predicted_duration);
+    assert_true(total(&ref) > 2.0 && total(&ref) < 20.0);
+}
+
+static void test_greedy_chain(void **state)
+{
+    (void)state;
+    static episode_t g;
+    run(SR_CHAIN_MODE_GREEDY, true, &g);
+    assert_int_equal(g.status, SR_DONE);
+    const sr_exec_event_t *a = &g.events.ev[0];
+    assert_int_equal(a->refine_status, SR_OK);
+    assert_int_equal(a->refine_n_vars, 2);
+    /* Greedy: the approach's own duration only, so its cost is that one prediction. */
+    assert_true(fabs(a->refine_cost - a->predicted_duration) < 1e-9);
+    assert_true(a->refine_cost <= a->refine_cost_start);
+}
+
+static void test_refinement_reproducible(void **state)
+{
+    (void)state;
+    static episode_t x, y;
+    run(SR_CHAIN_MODE_REFINED, true, &x);
+    run(SR_CHAIN_MODE_REFINED, true, &y);
+    assert_int_equal(x.n_ticks, y.n_ticks);
+    assert_int_equal(x.events.n, y.events.n);
+    for (int i = 0; i < x.events.n; ++i) {
+        assert_memory_equal(x.events.ev[i].param, y.events.ev[i].param,
+                            sizeof x.events.ev[i].param);
+        assert_true(x.events.ev[i].refine_evals == y.events.ev[i].refine_evals);
+    }
+}
+
+/* Without models a refined chain still runs, on its default values, and says why. */
+static void test_no_models(void **state)
+{
+    (void)state;
+    static episode_t e, def;
+    run(SR_CHAIN_MODE_REFINED, false, &e);
+    run(SR_CHAIN_MODE_DEFAULT, false, &def);
+    assert_int_equal(e.status, SR_DONE);
+    assert_int_equal(e.events.ev[0].refine_status, SR_E_NO_MODEL);
+    assert_true(e.events.ev[0].predicted_duration < 0.0);
+    assert_int_equal(e.n_ticks, def.n_ticks);
+    assert_memory_equal(e.events.ev[0].param, def.events.ev[0].param,
+                        sizeof e.events.ev[0].param);
+}
+
+static void test_bad_options(void **state)
+{
+    (void)state;
+    static sr_exec_t exec;
+    sr_config_t cfg;
+    sr_config_default(&cfg);
+    sr_clock_manual_t manual;
+    sr_clock_t clock;
+    sr_clock_init_manual(&clock, &manual, 0);
+    assert_int_equal(sr_exec_set_models(&exec, &models, NULL, NULL), SR_E_ARG); /* not init */
+    assert_int_equal(sr_exec_init(&exec, &cfg, &clock, NULL, NULL, NULL), SR_OK);
+    sr_refine_opts_t o;
+    sr_refine_opts_default(&o);
+    o.deadline_us = 0;
+    assert_int_equal(sr_exec_set_models(&exec, &models, &o, &clock), SR_E_CONFIG);
+    sr_refine_opts_default(&o);
+    o.max_evals = 0;
+    assert_int_equal(sr_exec_set_models(&exec, &models, &o, &clock), SR_E_CONFIG);
+    sr_refine_opts_default(&o);
+    o.strategy = 7;
+    assert_int_equal(sr_exec_set_models(&exec, &models, &o, &clock), SR_E_CONFIG);
+    const sr_clock_t broken = {NULL, NULL};
+    assert_int_equal(sr_exec_set_models(&exec, &models, NULL, &broken), SR_E_ARG);
+    assert_int_equal(sr_exec_set_models(&exec, &models, NULL, &clock), SR_OK);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_refined_chain),
+        cmocka_unit_test(test_greedy_chain),
+        cmocka_unit_test(test_refinement_reproducible),
+        cmocka_unit_test(test_no_models),
+        cmocka_unit_test(test_bad_options),
+    };
+    return cmocka_run_group_tests(tests, setup, NULL);
+}
