@@ -1,4 +1,5 @@
-"""`make demo`: the shipped soccer scenarios, one table of executed times."""
+"""`make demo`: the shipped soccer scenarios, each executed with the default, greedy and
+refined parameters; one table of executed times and the choices made."""
 import json
 from pathlib import Path
 
@@ -6,8 +7,10 @@ from . import episode, scenario
 from .paths import BUILD, SCENARIOS
 from .session import Session
 
+MODES = ("default", "greedy", "refined")
 
-def run(paths=None, json_out=False):
+
+def run(paths=None, json_out=False, modes=MODES):
     files = [Path(p) for p in paths] if paths else sorted((SCENARIOS / "soccer").glob("*.json"))
     scenarios = [scenario.load(f) for f in files]
     out_dir = BUILD / "demo"
@@ -15,14 +18,20 @@ def run(paths=None, json_out=False):
     results = []
     with Session() as session:
         for sc in scenarios:
-            results.append(episode.run(session, sc, mode="default",
-                                       log_path=out_dir / f"{sc.name}.lcmlog"))
+            for mode in modes:
+                results.append(episode.run(session, sc, mode=mode,
+                                           log_path=out_dir / f"{sc.name}.{mode}.lcmlog"))
     if json_out:
         print(json.dumps(results, indent=2))
     else:
         print(table(results))
-        print(f"\nexecution events logged in {out_dir}/*.lcmlog")
+        print(summary(results))
+        print(f"\nexecution events logged in {out_dir}/<scenario>.<mode>.lcmlog")
     return 0 if all(r["success"] for r in results) else 1
+
+
+def _free(r, name):
+    return next((f["value"] for f in r["free_parameters"] if f["name"] == name), None)
 
 
 def table(results):
@@ -31,15 +40,40 @@ def table(results):
         for a in r["actions"]:
             if a["name"] not in names:
                 names.append(a["name"])
-    head = f"{'scenario':<22}" + "".join(f"{n:>14}" for n in names) + \
-        f"{'total':>10}{'ball error':>12}  success"
+    head = (f"{'scenario':<20}{'mode':<9}" + "".join(f"{n:>14}" for n in names) +
+            f"{'total':>10}{'phig':>8}{'vtrag':>7}{'refine':>9}{'ball error':>12}  success")
     lines = [head, "-" * len(head)]
     for r in results:
         by_name = {a["name"]: a["executed_duration"] for a in r["actions"]}
         cells = "".join(f"{by_name[n]:>12.2f} s" if n in by_name else f"{'-':>14}"
                         for n in names)
         err = r["ball_goal_error"]
-        lines.append(f"{r['scenario']:<22}{cells}{r['total_executed_duration']:>8.2f} s"
-                     f"{'-' if err is None else f'{err:.2f} m':>12}  "
-                     f"{'yes' if r['success'] else 'NO'}")
+        phig, vtrag = _free(r, "phig"), _free(r, "vtrag")
+        wall = r["refinement_wall_time"]
+        lines.append(
+            f"{r['scenario']:<20}{r['mode']:<9}{cells}{r['total_executed_duration']:>8.2f} s"
+            f"{'-' if phig is None else f'{phig:.2f}':>8}"
+            f"{'-' if vtrag is None else f'{vtrag:.2f}':>7}"
+            f"{'-' if wall is None else f'{wall * 1e3:.1f} ms':>9}"
+            f"{'-' if err is None else f'{err:.2f} m':>12}  "
+            f"{'yes' if r['success'] else 'NO'}")
     return "\n".join(lines)
+
+
+def summary(results):
+    """Mean executed time per mode and refined's improvement over the others, on the
+    scenarios where every mode succeeded."""
+    by = {}
+    for r in results:
+        by.setdefault(r["scenario"], {})[r["mode"]] = r
+    ok = [m for m in by.values() if all(k in m and m[k]["success"] for k in MODES)]
+    if not ok:
+        return ""
+    mean = {k: sum(m[k]["total_executed_duration"] for m in ok) / len(ok) for k in MODES}
+    imp = lambda base: 100.0 * sum(
+        (m[base]["total_executed_duration"] - m["refined"]["total_executed_duration"]) /
+        m[base]["total_executed_duration"] for m in ok) / len(ok)
+    parts = ", ".join(f"{k} {mean[k]:.2f} s" for k in MODES)
+    return (f"\nmean over {len(ok)} scenarios: {parts}; refined is {imp('greedy'):.1f} % "
+            f"faster than greedy and {imp('default'):.1f} % faster than default "
+            f"(mean of per-scenario improvements)")
