@@ -107,6 +107,38 @@ def _cmd_models(args):
     return 0
 
 
+def _cmd_experiment(args):
+    from . import experiment
+    try:
+        speeds = tuple(float(v) for v in args.oracle_speeds.split(",")) \
+            if args.oracle_speeds else experiment.ORACLE_SPEEDS
+    except ValueError:
+        speeds = ()
+    if args.episodes < 1 or args.oracle < 0 or args.oracle_angles < 1 or \
+            args.oracle_rounds < 0 or not speeds or \
+            any(not 0.0 <= v <= 0.3 for v in speeds) or \
+            (args.sensor_noise is not None and not 0.0 <= args.sensor_noise <= 0.5):
+        print("seamless: experiment: --episodes >= 1, --oracle >= 0, --oracle-angles >= 1, "
+              "--oracle-rounds >= 0, --oracle-speeds in [0, 0.3], --sensor-noise in [0, 0.5]",
+              file=sys.stderr)
+        return 2
+    again = netns.reexec_inside()
+    if again is not None:
+        return again
+    res = experiment.run(
+        domain=args.domain, episodes=args.episodes, seed=args.seed, out=args.out,
+        oracle=args.oracle, profile=args.profile, jobs=args.jobs,
+        figures=not args.no_figures, figure_episode=args.figure_episode,
+        oracle_angles=args.oracle_angles, oracle_speeds=speeds,
+        oracle_rounds=args.oracle_rounds, sensor_noise=args.sensor_noise,
+        progress=None if args.json else (lambda m: print(m, file=sys.stderr, flush=True)))
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        print(experiment.text_report(res))
+    return 0
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="seamless", description=(
         "seamless: subgoal refinement for robot action chains. Every verb that talks LCM "
@@ -160,6 +192,36 @@ def _parser():
     m = verbs.add_parser("models", help="the shipped models' figures, beside the paper's")
     m.add_argument("--json", action="store_true")
     m.set_defaults(func=_cmd_models)
+
+    x = verbs.add_parser("experiment", help="Table II: greedy against refined (and default) "
+                         "on random scenarios, an oracle, Figures 1 and 3")
+    x.add_argument("--domain", choices=["soccer"], default="soccer")
+    x.add_argument("--episodes", type=int, default=100, help="random scenarios (default 100)")
+    x.add_argument("--seed", type=int, default=1, help="seed of the scenario generator")
+    x.add_argument("--out", help="output directory (default build/experiment/PROFILE): "
+                   "scenarios/NNN.json, result.json, figure1.png, figure3.png")
+    x.add_argument("--oracle", type=int, default=10, metavar="K",
+                   help="simulate candidate free values for the first K episodes in which "
+                   "every mode succeeded (default 10; 0: none)")
+    x.add_argument("--oracle-angles", type=int, default=36,
+                   help="the oracle's grid over phig (default 36, every 10 degrees)")
+    x.add_argument("--oracle-speeds", help="the oracle grid's arrival speeds, comma "
+                   "separated (default 0.15,0.3)")
+    x.add_argument("--oracle-rounds", type=int, default=8,
+                   help="compass-search rounds after the grid (default 8)")
+    x.add_argument("--profile", choices=["clean", "perturbed"], default="clean",
+                   help="the plant: nominal, or perturbed (noise, delay, slip, friction) "
+                   "with the models trained on the nominal one")
+    x.add_argument("--sensor-noise", type=float, metavar="SIGMA",
+                   help="override the profile's pose noise [m, rad] (e.g. to measure the "
+                   "runtime's sensitivity to it)")
+    x.add_argument("--jobs", type=int, help="parallel simulator instances (default: cores)")
+    x.add_argument("--figure-episode", type=int, help="the episode of the figures (default: "
+                   "of those where greedy and refined chose differently, the one with the "
+                   "median improvement)")
+    x.add_argument("--no-figures", action="store_true", help="skip the figures")
+    x.add_argument("--json", action="store_true", help="print the results as JSON")
+    x.set_defaults(func=_cmd_experiment)
     return p
 
 

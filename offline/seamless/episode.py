@@ -25,12 +25,40 @@ def run(session, scenario, mode="default", log_path=None):
     return summarise(scenario, mode, chain, trace, log_path)
 
 
-def _action_json(ev, chain_action):
+def _refinement_json(rep):
+    """The refinement run as an action started (refine_report_t), or none (default mode)."""
+    if rep is None:
+        return {"status": "SR_OK", "free_values": 0, "evaluations": 0, "wall_time": 0.0,
+                "deadline_hit": False, "predicted_at_start": None, "predicted_chosen": None}
+    return {
+        "status": status_name(rep.status),
+        "free_values": rep.n_vars,
+        "evaluations": rep.evals,
+        "wall_time": rep.wall_us * 1e-6,
+        "deadline_hit": bool(rep.deadline_hit),
+        "predicted_at_start": rep.cost_start if rep.n_vars else None,
+        "predicted_chosen": rep.cost if rep.n_vars else None,
+    }
+
+
+def free_ranges(chain):
+    """The range of each free id: the intersection of the ranges every action gives it,
+    as the runtime's chain validation computes it."""
+    out = {}
+    for a in chain.actions[:chain.n_actions]:
+        for i in range(a.n_params):
+            if a.is_free[i]:
+                lo, hi = out.get(a.param_id[i], (-math.inf, math.inf))
+                out[a.param_id[i]] = (max(lo, a.lo[i]), min(hi, a.hi[i]))
+    return out
+
+
+def _action_json(ev, chain_action, ranges, rep=None):
     names = soccer.PARAM_NAMES
     n = ev.n_params
     params = {names[i]: ev.param[i] for i in range(n)}
     free = [{"id": ev.param_id[i], "name": names[i],
-             "range": [chain_action.lo[i], chain_action.hi[i]], "value": ev.param[i]}
+             "range": list(ranges[ev.param_id[i]]), "value": ev.param[i]}
             for i in range(n) if chain_action.is_free[i]]
     return {
         "name": ev.name,
@@ -39,14 +67,7 @@ def _action_json(ev, chain_action):
         "param_ids": {names[i]: ev.param_id[i] for i in range(n)},
         "free": free,
         "predicted_duration": ev.predicted_duration if ev.predicted_duration >= 0 else None,
-        "refinement": {
-            "status": status_name(ev.refine_status),
-            "free_values": ev.refine_n_vars,
-            "evaluations": ev.refine_evals,
-            "wall_time": ev.refine_wall_us * 1e-6,
-            "predicted_at_start": ev.refine_cost_start if ev.refine_n_vars else None,
-            "predicted_chosen": ev.refine_cost if ev.refine_n_vars else None,
-        },
+        "refinement": _refinement_json(rep),
         "executed_duration": ev.executed_duration,
         "start_tick": ev.start_tick,
         "end_tick": ev.end_tick,
@@ -71,7 +92,10 @@ def _predicted_total(actions):
 
 
 def summarise(scenario, mode, chain, trace, log_path=None):
-    actions = [_action_json(ev, chain.actions[ev.action_index]) for ev in trace.events]
+    reports = {rep.action_index: rep for rep in trace.refinements}
+    ranges = free_ranges(chain)
+    actions = [_action_json(ev, chain.actions[ev.action_index], ranges,
+                            reports.get(ev.action_index)) for ev in trace.events]
     # The world at the chain's last tick: the plant runs on (commanded to stand still) until
     # the pause arrives, a number of ticks that depends on the machine's load.
     end_tick = trace.events[-1].end_tick if trace.events else None

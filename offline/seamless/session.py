@@ -50,6 +50,7 @@ class EpisodeTrace:
     chain_seq: int
     epoch: int
     events: list = field(default_factory=list)       # decoded srmsg.exec_event_t, in order
+    refinements: list = field(default_factory=list)  # decoded srmsg.refine_report_t, in order
     raw_events: list = field(default_factory=list)   # ... and as received
     raw_states: list = field(default_factory=list)   # encoded srmsg.state_t of the epoch
     final_status: object = None                      # last srmsg.runtime_status_t of the chain
@@ -113,8 +114,8 @@ class Session:
         self._rt_status = None
         self._sim_status = None
         self._log = None
-        handlers = [("SR_EXEC", self._on_exec), ("SR_RT_STATUS", self._on_rt_status),
-                    ("SR_SIM_STATUS", self._on_sim_status)]
+        handlers = [("SR_EXEC", self._on_exec), ("SR_REFINE", self._on_refine),
+                    ("SR_RT_STATUS", self._on_rt_status), ("SR_SIM_STATUS", self._on_sim_status)]
         for name, handler in handlers:
             self.lc.subscribe(self.channel(name), handler)
         if record_states:
@@ -217,6 +218,13 @@ class Session:
             t.events.append(ev)
             t.raw_events.append(data)
             self._record("SR_EXEC", data)
+
+    def _on_refine(self, channel, data):
+        rep = self.sr.refine_report_t.decode(data)
+        t = self._trace
+        if t is not None and rep.chain_seq == t.chain_seq:
+            t.refinements.append(rep)
+            self._record("SR_REFINE", data)
 
     def _on_rt_status(self, channel, data):
         self._rt_status = self.sr.runtime_status_t.decode(data)

@@ -11,6 +11,9 @@ from .paths import import_lcm_types
 DRIBBLER_OFFSET = 0.34          # [m], docs/protocol.md
 # dribbleBall's precondition: the robot can only take the ball at a slow speed (the paper).
 DRIBBLE_ENTRY_SPEED = (0.0, 0.3)
+# The robot's own limit on any speed parameter (SR_ROBOT_V_MAX, docs/simulator.md).
+ROBOT_SPEED = (0.0, 2.0)
+HEADING = (-math.pi, math.pi)
 PARAM_NAMES = ("x", "y", "phi", "vtra", "xg", "yg", "phig", "vtrag")
 
 
@@ -36,8 +39,36 @@ def _action(sr, kind, ids, values, free_ranges=None):
     return a
 
 
-def chain(scenario, seq, epoch, mode=0):
-    """The chain_t for a soccer scenario; free: approach heading and arrival speed."""
+FREE_IDS = {13: "phig", 14: "vtrag"}    # the chain's free parameters, by id
+
+
+def _bind(bind, actions):
+    for pid, value in bind.items():
+        if pid not in FREE_IDS:
+            raise ValueError(f"parameter id {pid} is not a free parameter of the soccer chain "
+                             f"(free: {sorted(FREE_IDS)})")
+        value = float(value)
+        for a in actions:
+            for i in range(a.n_params):
+                if a.param_id[i] != pid or not a.is_free[i]:
+                    continue
+                if not (a.lo[i] <= value <= a.hi[i]):
+                    raise ValueError(f"{FREE_IDS[pid]} (id {pid}) = {value:g} is outside its "
+                                     f"range [{a.lo[i]:g}, {a.hi[i]:g}]")
+                a.is_free[i] = False
+                a.value[i] = a.lo[i] = a.hi[i] = value
+
+
+def chain(scenario, seq, epoch, mode=0, bind=None):
+    """The chain_t for a soccer scenario; free: approach heading and arrival speed.
+
+    Each action states the range its own constraints give a free parameter: approachBall's
+    arrival speed is limited by the robot, dribbleBall's start speed by its precondition;
+    the runtime intersects them ([0, 0.3] m/s), as it would any number of constraints.
+
+    bind: {parameter id: value} binds those free parameters (ids in FREE_IDS) to the given
+    values in every action that uses them, as if the plan had fixed them; each value must
+    lie in the parameter's free range. None (the default) leaves them free."""
     sr = import_lcm_types()
     r, b, g = scenario.robot, scenario.ball, scenario.goal
     sx, sy = dribbler_point(r.x, r.y, r.phi)
@@ -45,12 +76,14 @@ def chain(scenario, seq, epoch, mode=0):
         sr, sr.action_t.ACTION_APPROACH_BALL,
         (1, 2, 3, 4, 11, 12, 13, 14),
         (sx, sy, r.phi, r.v, b.x, b.y, 0.0, 0.0),
-        {6: (-math.pi, math.pi), 7: DRIBBLE_ENTRY_SPEED})
+        {6: HEADING, 7: ROBOT_SPEED})
     dribble = _action(
         sr, sr.action_t.ACTION_DRIBBLE_BALL,
         (11, 12, 13, 14, 21, 22, 23, 24),
         (b.x, b.y, 0.0, 0.0, g.x, g.y, g.phi, 0.0),
-        {2: (-math.pi, math.pi), 3: DRIBBLE_ENTRY_SPEED})
+        {2: HEADING, 3: DRIBBLE_ENTRY_SPEED})
+    if bind:
+        _bind(bind, (approach, dribble))
     c = sr.chain_t()
     c.seq, c.epoch, c.mode = seq, epoch, mode
     c.n_actions = 2

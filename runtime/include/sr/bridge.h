@@ -40,10 +40,10 @@ typedef struct {
 typedef struct {
     char state[SR_BRIDGE_CHANNEL_MAX], cmd[SR_BRIDGE_CHANNEL_MAX],
         chain[SR_BRIDGE_CHANNEL_MAX], exec[SR_BRIDGE_CHANNEL_MAX],
-        status[SR_BRIDGE_CHANNEL_MAX];
+        status[SR_BRIDGE_CHANNEL_MAX], refine[SR_BRIDGE_CHANNEL_MAX];
 } sr_bridge_channels_t;
 
-/* Caller-owned (about 10 kB: make it static). Fields read-only for the application. */
+/* Caller-owned (about 39 kB, the executor's refiner workspace included: make it static). Fields read-only for the application. */
 typedef struct {
     sr_bridge_channels_t ch;
     sr_bridge_publish_fn publish;

@@ -58,6 +58,8 @@ typedef struct {
     int32_t refine_n_vars;                   /* free values it chose */
     int64_t refine_evals;
     int64_t refine_wall_us;                  /* wall time (the wall clock of set_models) */
+    bool refine_deadline_hit;                /* the deadline ended it, not the budget */
+    int32_t refine_mode, refine_strategy;    /* sr_chain_mode, sr_refine_strategy */
     double refine_cost_start, refine_cost;   /* predicted duration of the actions it
                                                 covered, at the start point and chosen [s] */
 } sr_exec_event_t;

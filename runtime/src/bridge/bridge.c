@@ -22,6 +22,8 @@ _Static_assert(SR_ACTIONS_DRIBBLE_BALL == SRMSG_ACTION_T_ACTION_DRIBBLE_BALL, "A
 _Static_assert(SR_CHAIN_MODE_DEFAULT == SRMSG_CHAIN_T_MODE_DEFAULT, "MODE_DEFAULT");
 _Static_assert(SR_CHAIN_MODE_GREEDY == SRMSG_CHAIN_T_MODE_GREEDY, "MODE_GREEDY");
 _Static_assert(SR_CHAIN_MODE_REFINED == SRMSG_CHAIN_T_MODE_REFINED, "MODE_REFINED");
+_Static_assert(SR_REFINE_COMPASS == SRMSG_REFINE_REPORT_T_STRATEGY_COMPASS, "STRATEGY_COMPASS");
+_Static_assert(SR_REFINE_GA == SRMSG_REFINE_REPORT_T_STRATEGY_GA, "STRATEGY_GA");
 
 /* Decode targets: fixed-size, so static storage suffices (one bridge per process). */
 static srmsg_state_t rx_state;
@@ -137,9 +139,32 @@ static void set_state(sr_bridge_t *b, int8_t state, int64_t wall_us)
     publish_status(b, wall_us);
 }
 
+/* The refinement of a greedy or refined chain's action, just before its event. */
+static void publish_refine(sr_bridge_t *b, const sr_exec_event_t *ev)
+{
+    const srmsg_refine_report_t m = {
+        .utime = ev->start_us,
+        .chain_seq = b->chain_seq,
+        .epoch = b->chain_epoch,
+        .action_index = ev->action_index,
+        .mode = (int8_t)ev->refine_mode,
+        .strategy = (int8_t)ev->refine_strategy,
+        .status = ev->refine_status,
+        .n_vars = ev->refine_n_vars,
+        .evals = ev->refine_evals,
+        .wall_us = ev->refine_wall_us,
+        .deadline_hit = ev->refine_deadline_hit,
+        .cost_start = ev->refine_cost_start,
+        .cost = ev->refine_cost,
+    };
+    publish(b, b->ch.refine, srmsg_refine_report_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
+}
+
 static void on_event(void *ctx, const sr_exec_event_t *ev)
 {
     sr_bridge_t *b = ctx;
+    if (ev->refine_mode != SR_CHAIN_MODE_DEFAULT)
+        publish_refine(b, ev);
     srmsg_exec_event_t m = {
         .utime = ev->end_us,
         .chain_seq = b->chain_seq,
@@ -150,12 +175,6 @@ static void on_event(void *ctx, const sr_exec_event_t *ev)
         .name = (char *)(uintptr_t)ev->name, /* encode only reads it */
         .n_params = ev->n_params,
         .predicted_duration = ev->predicted_duration,
-        .refine_status = ev->refine_status,
-        .refine_n_vars = ev->refine_n_vars,
-        .refine_evals = ev->refine_evals,
-        .refine_wall_us = ev->refine_wall_us,
-        .refine_cost_start = ev->refine_cost_start,
-        .refine_cost = ev->refine_cost,
         .executed_duration = ev->executed_duration,
         .start_tick = ev->start_tick,
         .end_tick = ev->end_tick,
@@ -194,6 +213,8 @@ sr_status sr_bridge_init(sr_bridge_t *b, const char *suffix, sr_bridge_publish_f
         st = channel_name(b->ch.exec, "SR_EXEC", sfx);
     if (st == SR_OK)
         st = channel_name(b->ch.status, "SR_RT_STATUS", sfx);
+    if (st == SR_OK)
+        st = channel_name(b->ch.refine, "SR_REFINE", sfx);
     if (st != SR_OK)
         return st;
     b->publish = publish_fn;

@@ -155,6 +155,9 @@ static void emit(const sr_exec_t *exec, int64_t tick, int64_t now_us, sr_status 
         .refine_n_vars = exec->refine_problem.n_vars,
         .refine_evals = exec->refine_result.evals,
         .refine_wall_us = exec->refine_result.wall_us,
+        .refine_deadline_hit = exec->refine_result.deadline_hit,
+        .refine_mode = exec->chain.mode,
+        .refine_strategy = exec->refine_opts.strategy,
         .refine_cost_start = exec->refine_result.cost_x0,
         .refine_cost = exec->refine_result.cost,
     };
