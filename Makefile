@@ -77,6 +77,7 @@ include runtime/runtime.mk
 include codegen/codegen.mk
 include sim/sim.mk
 include test/test.mk
+include test/refine/refine.mk
 include runtime/cross/cross.mk
 
 .PHONY: all
@@ -87,7 +88,7 @@ all: lcm runtime sim
 demo: all
 	@$(VENV)/bin/seamless demo
 
-test: all test-runtime test-sim test-models check-models test-python
+test: all test-runtime test-refine test-sim test-models check-models test-python
 
 # Action models: babble the shipped actions in the simulator, train, generate the C into
 # runtime/models/ (logs and babbling summaries in runtime/models/data/). Commit the result.
@@ -102,7 +103,7 @@ check-models: all
 
 # Timing figures, each against a baseline measured in the same run (build/bench/*.json).
 .PHONY: bench
-bench: all bench-models
+bench: all bench-models bench-refine
 	@$(PY) -m seamless.bench
 
 .PHONY: clean

@@ -35,7 +35,9 @@ deps-cross:
 
 $(CROSS_BUILD)/obj/%.o: %.c | deps-cross
 	@mkdir -p $(@D)
-	$(CROSS_CC) $(CROSS_CFLAGS) -c $< -o $@
+	$(CROSS_CC) $(CROSS_CFLAGS) -MMD -MP -c $< -o $@
+
+-include $(CROSS_OBJS:.o=.d) $(CROSS_BUILD)/obj/runtime/cross/image.d
 
 $(CROSS_IMAGE): $(CROSS_BUILD)/obj/runtime/cross/image.o $(CROSS_OBJS)
 	$(CROSS_CC) $(CROSS_ARCH) -Os --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \

@@ -8,12 +8,26 @@
  * first, and returns the best point found (anytime). Strategies:
  *
  *   SR_REFINE_COMPASS  multistart compass search (the default): from the start point and
- *                      then from seeded random points, a coordinate pattern search that
- *                      halves its steps when no move improves; the best over all starts.
+ *                      then alternately from seeded uniform points and perturbations of the
+ *                      best, a coordinate pattern search that doubles a step while it
+ *                      improves and halves all steps when no move does; the best over all
+ *                      starts. When the variables fall into blocks (those the same terms
+ *                      use: a chain's hand-over values) on which the terms form a chain or
+ *                      a forest, the distinct local optima found are archived, and after
+ *                      each start the best combination of their blocks, found exactly by
+ *                      min-sum dynamic programming over the archive, is searched from too.
  *   SR_REFINE_GA       the paper's genetic algorithm: one float gene per variable,
  *                      tournament selection, blend crossover, Gaussian mutation, elitism.
  *
- * docs/refinement.md gives the measured reasons for the default (make bench).
+ * A variable whose range spans a full turn (hi - lo >= 2 pi) and that only ever enters a
+ * term as a heading (phi or phig of a pose transform) is periodic: the compass search wraps
+ * it around instead of stopping at the bounds (the GA clamps it, as published).
+ *
+ * Evaluations are counted in model predictions: a move of one variable predicts only the
+ * terms that use it again. The budget and the reported evals are in cost evaluations of
+ * n_terms predictions each, so that a budget buys the same work whatever the strategy.
+ *
+ * docs/refinement.md gives the measured reasons for the default (make bench-refine).
  *
  * Everything is in caller-owned fixed memory (sr_refine_work_t), nothing allocates, and a
  * run is deterministic for a seed whenever the evaluation budget, not the deadline, ends
@@ -35,9 +49,9 @@
 extern "C" {
 #endif
 
-#define SR_REFINE_MAX_VARS 32  /* variables of one problem (a chain has <= SR_MAX_FREE_PARAMS) */
+#define SR_REFINE_MAX_VARS 24  /* variables of one problem (a chain has <= SR_MAX_FREE_PARAMS) */
 #define SR_REFINE_MAX_TERMS 16 /* actions of one problem */
-#define SR_REFINE_POP_MAX 48   /* largest GA population */
+#define SR_REFINE_POP_MAX 40   /* largest GA population */
 #define SR_REFINE_NO_VAR (-1)  /* sr_refine_term_t.var of a fixed parameter */
 
 typedef enum { SR_REFINE_COMPASS = 0, SR_REFINE_GA = 1 } sr_refine_strategy;
@@ -69,19 +83,24 @@ typedef struct {
     double x[SR_REFINE_MAX_VARS]; /* the best point found */
     double cost;                  /* its predicted total duration [s] */
     double cost_x0;               /* the start point's [s] */
-    int64_t evals;                /* cost evaluations made */
+    int64_t evals;                /* cost evaluations made: predictions / n_terms, rounded
+                                     down (a run the budget ends has evals == max_evals) */
     int64_t wall_us;              /* wall time of the run (0 without a wall clock) */
     bool deadline_hit;            /* the deadline, not the budget, ended the run */
+    int64_t predictions;          /* model predictions made */
 } sr_refine_result_t;
 
-/* The GA's populations; the compass search needs none. */
+/* The GA's populations; the compass search's archive of local optima (pop, fit) and its
+ * dynamic programme's tables (next). */
 typedef struct {
     double pop[SR_REFINE_POP_MAX][SR_REFINE_MAX_VARS];
     double next[SR_REFINE_POP_MAX][SR_REFINE_MAX_VARS];
     double fit[SR_REFINE_POP_MAX], next_fit[SR_REFINE_POP_MAX];
 } sr_refine_work_t;
 
-/* Compass search, 20,000 evaluations, a 20 ms deadline, seed 1, GA population 40. */
+/* Compass search, 3,000 evaluations, a 5 ms deadline, seed 1, GA population 40. The budget
+ * ends a soccer chain's refinement in about 0.5 ms (make bench-refine), so that the run is
+ * deterministic; the deadline is a safety net. */
 sr_status sr_refine_opts_default(sr_refine_opts_t *opts);
 
 /* SR_E_ARG (null), SR_E_CONFIG (unknown strategy, budget < 1, a deadline of zero or less,

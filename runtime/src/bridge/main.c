@@ -98,8 +98,8 @@ static void usage(FILE *f)
                "  --lcm-cmd URL    publish SR_CMD there instead (default: --lcm)\n"
                "  --suffix S    appended to every channel name\n"
                "  --refine-strategy  optimiser of greedy and refined chains (default compass)\n"
-               "  --refine-evals N   evaluation budget of one refinement (default 20000)\n"
-               "  --refine-deadline-us N  wall-time bound of one refinement (default 20000)\n"
+               "  --refine-evals N   evaluation budget of one refinement (default 3000)\n"
+               "  --refine-deadline-us N  wall-time bound of one refinement (default 5000)\n"
                "  --refine-seed N    the refiner's seed (default 1)\n"
                "  --quiet       no log output\n"
                "Runs chains from SR_CHAIN against states on SR_STATE (docs/protocol.md).\n");
