@@ -302,6 +302,7 @@ def _record(result, error=None):
         "actions": [{"name": a["name"], "executed_duration": a["executed_duration"],
                      "predicted_duration": a["predicted_duration"], "status": a["status"],
                      "refinement_evaluations": a["refinement"]["evaluations"],
+                     "refinement_deadline_hit": a["refinement"]["deadline_hit"],
                      "predicted_chosen": a["refinement"]["predicted_chosen"]}
                     for a in result["actions"]],
         "refinement_wall_time": result["refinement_wall_time"],
@@ -668,10 +669,10 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
         fig_out = figures_mod.make(out, scenarios[fig_index], fig_index, runs, fig_runs)
     t_figures = time.monotonic() - t0
 
+    # Refinements the wall-time deadline ended before the evaluation budget (the runtime
+    # reports it): those runs depend on the machine's load.
     evals_cut = sum(1 for r in ok for m in ("greedy", "refined")
-                    for a in r[m]["actions"]
-                    if a["name"] == "approachBall" and a["refinement_evaluations"] is not None
-                    and 0 < a["refinement_evaluations"] < 20000)
+                    for a in r[m]["actions"] if a.get("refinement_deadline_hit"))
     share = oracle_out["share"] if oracle_out else None
     res = {
         "domain": domain, "profile": profile, "profile_values": dict(plant.__dict__),
