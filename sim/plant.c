@@ -101,21 +101,31 @@ static void publish_state(sim_plant *p)
     msg.robot_x = s.x;
     msg.robot_y = s.y;
     msg.robot_phi = s.phi;
+    msg.ball_x = s.ball_x;
+    msg.ball_y = s.ball_y;
+    msg.ball_vx = s.ball_vx;
+    msg.ball_vy = s.ball_vy;
     if (p->sensor_noise > 0.0) {
-        msg.robot_x += p->sensor_noise * sim_rng_gauss(&p->noise_rng);
-        msg.robot_y += p->sensor_noise * sim_rng_gauss(&p->noise_rng);
-        double phi = s.phi + p->sensor_noise * sim_rng_gauss(&p->noise_rng);
-        phi = atan2(sin(phi), cos(phi));
+        /* Localisation noise: the pose is off, and the ball, which a robot perceives from
+         * its own body, is off with it (its position relative to the robot is exact). */
+        const double ex = p->sensor_noise * sim_rng_gauss(&p->noise_rng);
+        const double ey = p->sensor_noise * sim_rng_gauss(&p->noise_rng);
+        const double ephi = p->sensor_noise * sim_rng_gauss(&p->noise_rng);
+        double phi = atan2(sin(s.phi + ephi), cos(s.phi + ephi));
+        msg.robot_x = s.x + ex;
+        msg.robot_y = s.y + ey;
         msg.robot_phi = phi <= -M_PI ? M_PI : phi;
+        const double c = cos(ephi), sn = sin(ephi);
+        const double bx = s.ball_x - s.x, by = s.ball_y - s.y;
+        msg.ball_x = msg.robot_x + c * bx - sn * by;
+        msg.ball_y = msg.robot_y + sn * bx + c * by;
+        msg.ball_vx = c * s.ball_vx - sn * s.ball_vy;
+        msg.ball_vy = sn * s.ball_vx + c * s.ball_vy;
     }
     msg.robot_v = s.v;
     msg.robot_omega = s.omega;
     msg.wheel_speed[0] = s.wheel_speed[SIM_WHEEL_LEFT];
     msg.wheel_speed[1] = s.wheel_speed[SIM_WHEEL_RIGHT];
-    msg.ball_x = s.ball_x;
-    msg.ball_y = s.ball_y;
-    msg.ball_vx = s.ball_vx;
-    msg.ball_vy = s.ball_vy;
     msg.ball_held = (int8_t)(s.ball_held != 0);
     if (srmsg_state_t_publish(p->lcm_state, p->ch_state, &msg) == 0)
         p->counters.n_state++;

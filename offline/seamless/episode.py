@@ -25,11 +25,13 @@ def run(session, scenario, mode="default", log_path=None):
     return summarise(scenario, mode, chain, trace, log_path)
 
 
-def _refinement_json(rep):
-    """The refinement run as an action started (refine_report_t), or none (default mode)."""
+def _refinement_json(rep, mode):
+    """The refinement run as an action started (refine_report_t): none in default mode;
+    status None if a greedy or refined action's report never arrived."""
     if rep is None:
-        return {"status": "SR_OK", "free_values": 0, "evaluations": 0, "wall_time": 0.0,
-                "deadline_hit": False, "predicted_at_start": None, "predicted_chosen": None}
+        return {"status": "SR_OK" if mode == "default" else None, "free_values": 0,
+                "evaluations": 0, "wall_time": 0.0, "deadline_hit": False,
+                "predicted_at_start": None, "predicted_chosen": None}
     return {
         "status": status_name(rep.status),
         "free_values": rep.n_vars,
@@ -53,7 +55,7 @@ def free_ranges(chain):
     return out
 
 
-def _action_json(ev, chain_action, ranges, rep=None):
+def _action_json(ev, chain_action, ranges, mode, rep=None):
     names = soccer.PARAM_NAMES
     n = ev.n_params
     params = {names[i]: ev.param[i] for i in range(n)}
@@ -67,7 +69,7 @@ def _action_json(ev, chain_action, ranges, rep=None):
         "param_ids": {names[i]: ev.param_id[i] for i in range(n)},
         "free": free,
         "predicted_duration": ev.predicted_duration if ev.predicted_duration >= 0 else None,
-        "refinement": _refinement_json(rep),
+        "refinement": _refinement_json(rep, mode),
         "executed_duration": ev.executed_duration,
         "start_tick": ev.start_tick,
         "end_tick": ev.end_tick,
@@ -94,7 +96,7 @@ def _predicted_total(actions):
 def summarise(scenario, mode, chain, trace, log_path=None):
     reports = {rep.action_index: rep for rep in trace.refinements}
     ranges = free_ranges(chain)
-    actions = [_action_json(ev, chain.actions[ev.action_index], ranges,
+    actions = [_action_json(ev, chain.actions[ev.action_index], ranges, mode,
                             reports.get(ev.action_index)) for ev in trace.events]
     # The world at the chain's last tick: the plant runs on (commanded to stand still) until
     # the pause arrives, a number of ticks that depends on the machine's load.

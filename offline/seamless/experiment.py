@@ -51,17 +51,13 @@ from .session import DEFAULT_PORT, Session, SessionError, lcm_urls, max_ticks, r
 
 MODES = ("default", "greedy", "refined")
 NOMINAL_ROLLING_RHO = 0.0094     # [m] sim/soccer_world.c: ball_rolling_rho
-# The perturbed plant standing in for the real robot (Table II, "Soccer (Real)"): 1 mm /
-# 0.001 rad of pose noise per tick, commands applied 20 ms late, 5 % wheel slip and a 1.5
-# times heavier rolling friction (a slower carpet). The noise is that low because the
-# runtime's dribbleBall counts the ball as seated only within SR_DRIBBLE_SEAT_TOL = 4 mm of
-# the dribbler point, measured from the noisy pose: with 2 mm of noise a few dribbles stall
-# in the seating for 8 to 11 s (and one times out), from 3 mm on the seating never
-# completes and every dribble creeps on straight until its 30 s time-out (at 0.01: 100 of
-# 100 episodes fail in every mode). --sensor-noise reproduces these.
+# The perturbed plant standing in for the real robot (Table II, "Soccer (Real)"): 1 cm /
+# 0.01 rad of localisation noise per tick (the ball, perceived from the robot, moves with
+# the pose error: sim/plant.c), commands applied 20 ms late, 5 % wheel slip and a 1.5 times
+# heavier rolling friction (a slower carpet).
 PROFILES = {
     "clean": Profile(),
-    "perturbed": Profile(sensor_noise=0.001, actuation_delay=2, wheel_slip=0.05,
+    "perturbed": Profile(sensor_noise=0.01, actuation_delay=2, wheel_slip=0.05,
                          ball_rolling_friction=round(1.5 * NOMINAL_ROLLING_RHO, 6)),
 }
 TABLE_NAMES = {"clean": "Soccer (Simu.)", "perturbed": "Soccer (Real)"}

@@ -360,10 +360,16 @@ static void sensor_noise_is_seeded(void **state)
     run_episode(f, &noisy, 40, episode_b);
     double sq = 0.0;
     for (int i = 1; i <= 40; i++) {
-        double e = episode_b[i].robot_x - episode_a[i].robot_x;
+        const srmsg_state_t *c = &episode_a[i], *n = &episode_b[i];
+        double e = n->robot_x - c->robot_x;
         sq += e * e;
-        /* the noise is on the sensor only: the ball and speed are untouched */
-        assert_near(episode_b[i].ball_x, episode_a[i].ball_x, 0.0);
+        /* the noise is on the sensor only: the speed is untouched, and the ball, seen
+         * from the robot, keeps its exact position relative to the robot */
+        assert_near(n->robot_v, c->robot_v, 0.0);
+        const double dphi = n->robot_phi - c->robot_phi;
+        const double rx = c->ball_x - c->robot_x, ry = c->ball_y - c->robot_y;
+        assert_near(n->ball_x - n->robot_x, cos(dphi) * rx - sin(dphi) * ry, 1e-9);
+        assert_near(n->ball_y - n->robot_y, sin(dphi) * rx + cos(dphi) * ry, 1e-9);
     }
     double rms = sqrt(sq / 40.0);
     assert_true(rms > 0.004 && rms < 0.02);

@@ -103,8 +103,12 @@ static void refine(sr_exec_t *exec, int32_t index, const double start[SR_ACTIONS
                                           exec->models, &exec->refine_opts, exec->wall,
                                           &exec->refine_work, &exec->refine_problem,
                                           &exec->refine_result);
-    if (exec->refine_status != SR_OK)
+    if (exec->refine_status != SR_OK) {
+        /* Nothing was chosen: the report must not show a half-built problem. */
+        exec->refine_result = (sr_refine_result_t){.evals = 0};
+        exec->refine_problem.n_vars = 0;
         sr_log_write(&exec->log, SR_LOG_WARN, sr_status_str(exec->refine_status));
+    }
 }
 
 static sr_status start_action(sr_exec_t *exec, int32_t index, const sr_actions_state_t *s,
