@@ -10,24 +10,12 @@
 
 #include <cmocka.h>
 
+#include "exec_test.h"
 #include "plant.h"
 #include "sr/sr.h"
 
-#define PI 3.14159265358979323846
-#define MAX_EVENTS 8
+#define PI EXEC_TEST_PI
 #define MAX_TICKS 3000
-
-typedef struct {
-    int n;
-    sr_exec_event_t ev[MAX_EVENTS];
-} events_t;
-
-static void record(void *ctx, const sr_exec_event_t *e)
-{
-    events_t *evs = ctx;
-    if (evs->n < MAX_EVENTS)
-        evs->ev[evs->n++] = *e;
-}
 
 typedef struct {
     events_t events;
@@ -37,16 +25,6 @@ typedef struct {
     double cmd_v[MAX_TICKS];
     double x[MAX_TICKS];
 } episode_t;
-
-static sr_chain_param_t bound(int32_t id, double v)
-{
-    return (sr_chain_param_t){.id = id, .is_free = false, .value = v};
-}
-
-static sr_chain_param_t range(int32_t id, double lo, double hi)
-{
-    return (sr_chain_param_t){.id = id, .is_free = true, .lo = lo, .hi = hi};
-}
 
 /* Robot at (0, 0) heading 0, ball at (2, 1), dribble the ball to (4, 3). */
 static void soccer_chain(sr_chain_t *c)

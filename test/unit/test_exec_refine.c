@@ -10,35 +10,13 @@
 
 #include <cmocka.h>
 
+#include "exec_test.h"
 #include "plant.h"
 #include "sr/sr.h"
 #include "sr_models.h"
 
-#define PI 3.14159265358979323846
-#define MAX_EVENTS 8
+#define PI EXEC_TEST_PI
 #define MAX_TICKS 4000
-
-typedef struct {
-    int n;
-    sr_exec_event_t ev[MAX_EVENTS];
-} events_t;
-
-static void record(void *ctx, const sr_exec_event_t *e)
-{
-    events_t *evs = ctx;
-    if (evs->n < MAX_EVENTS)
-        evs->ev[evs->n++] = *e;
-}
-
-static sr_chain_param_t bound(int32_t id, double v)
-{
-    return (sr_chain_param_t){.id = id, .is_free = false, .value = v};
-}
-
-static sr_chain_param_t range(int32_t id, double lo, double hi)
-{
-    return (sr_chain_param_t){.id = id, .is_free = true, .lo = lo, .hi = hi};
-}
 
 /* Robot at (0, 0) heading 0, ball at (3, 1), dribble it to (1, 3) facing 2.6 rad: the
  * paper's Figure 1, where the default heading (ball to goal) is far from the best. */
