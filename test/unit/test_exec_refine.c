@@ -150,6 +150,70 @@ static void test_refinement_reproducible(void **state)
     }
 }
 
+/* A longer chain re-plans at the switch: approachBall, then two dribbles through a
+ * way-point whose heading and speed are free. Before the approach all four free values
+ * are chosen for the three actions; when the first dribble starts (its start measured),
+ * the way-point's two are chosen again for the two dribbles left. */
+static void test_replans_at_each_switch(void **state)
+{
+    (void)state;
+    static sr_exec_t exec;
+    static sr_chain_t chain;
+    static events_t evs;
+    sr_config_t cfg;
+    sr_config_default(&cfg);
+    sr_chain_reset(&chain);
+    const sr_chain_action_t a = {
+        .type = SR_ACTIONS_APPROACH_BALL, .n_params = 8,
+        .params = {bound(1, 0), bound(2, 0), bound(3, 0), bound(4, 0), bound(11, 3),
+                   bound(12, 1), range(13, -PI, PI), range(14, 0, 0.3)}};
+    const sr_chain_action_t d1 = {
+        .type = SR_ACTIONS_DRIBBLE_BALL, .n_params = 8,
+        .params = {bound(11, 3), bound(12, 1), range(13, -PI, PI), range(14, 0, 0.3),
+                   bound(21, 4.5), bound(22, 2.5), range(23, -PI, PI), range(24, 0, 0.3)}};
+    const sr_chain_action_t d2 = {
+        .type = SR_ACTIONS_DRIBBLE_BALL, .n_params = 8,
+        .params = {bound(21, 4.5), bound(22, 2.5), range(23, -PI, PI), range(24, 0, 0.3),
+                   bound(31, 3), bound(32, 4), bound(33, 2.0), bound(34, 0)}};
+    sr_chain_add(&chain, &a);
+    sr_chain_add(&chain, &d1);
+    sr_chain_add(&chain, &d2);
+    assert_int_equal(sr_chain_validate(&chain), SR_OK);
+    assert_int_equal(sr_chain_fill(&chain, SR_CHAIN_MODE_REFINED), SR_OK);
+    sr_clock_manual_t manual;
+    sr_clock_t clock;
+    sr_clock_init_manual(&clock, &manual, 0);
+    memset(&evs, 0, sizeof evs);
+    assert_int_equal(sr_exec_init(&exec, &cfg, &clock, record, &evs, NULL), SR_OK);
+    assert_int_equal(sr_exec_set_models(&exec, &models, NULL, NULL), SR_OK);
+    assert_int_equal(sr_exec_load(&exec, &chain), SR_OK);
+    plant_t p;
+    plant_init(&p, 0, 0, 0, 0, 3, 1);
+    sr_status st = SR_OK;
+    for (int k = 0; k < MAX_TICKS * 2 && st == SR_OK; ++k) {
+        sr_clock_manual_set(&manual, (int64_t)k * SR_CONTROL_PERIOD_US);
+        sr_actions_state_t s;
+        plant_state(&p, &s);
+        sr_actions_cmd_t cmd;
+        st = sr_exec_step(&exec, &s, k, &cmd);
+        if (st == SR_OK)
+            plant_step(&p, &cmd, cfg.dt);
+    }
+    assert_int_equal(st, SR_DONE);
+    assert_int_equal(evs.n, 3);
+    assert_int_equal(evs.ev[0].refine_n_vars, 4);
+    assert_int_equal(evs.ev[1].refine_n_vars, 2);
+    assert_int_equal(evs.ev[2].refine_n_vars, 0);
+    for (int i = 0; i < 2; ++i) {
+        assert_int_equal(evs.ev[i].refine_status, SR_OK);
+        assert_true(evs.ev[i].refine_cost <= evs.ev[i].refine_cost_start);
+    }
+    /* The way-point's values chosen at the switch are the ones the first dribble ran to. */
+    const double *d1p = evs.ev[1].param;
+    assert_true(fabs(d1p[SR_ACTIONS_P_PHIG]) <= PI);
+    assert_true(d1p[SR_ACTIONS_P_VTRAG] >= 0.0 && d1p[SR_ACTIONS_P_VTRAG] <= 0.3);
+}
+
 /* Without models a refined chain still runs, on its default values, and says why. */
 static void test_no_models(void **state)
 {
@@ -197,6 +261,7 @@ int main(void)
         cmocka_unit_test(test_refined_chain),
         cmocka_unit_test(test_greedy_chain),
         cmocka_unit_test(test_refinement_reproducible),
+        cmocka_unit_test(test_replans_at_each_switch),
         cmocka_unit_test(test_no_models),
         cmocka_unit_test(test_bad_options),
     };
