@@ -21,7 +21,7 @@
  *
  * A variable whose range spans a full turn (hi - lo >= 2 pi) and that only ever enters a
  * term as a heading (phi or phig of a pose transform) is periodic: the compass search wraps
- * it around instead of stopping at the bounds (the GA clamps it, as published).
+ * it around instead of stopping at the bounds (the GA clamps it, a textbook GA).
  *
  * Evaluations are counted in model predictions: a move of one variable predicts only the
  * terms that use it again. The budget and the reported evals are in cost evaluations of
