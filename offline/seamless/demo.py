@@ -30,10 +30,6 @@ def run(paths=None, json_out=False, modes=MODES):
     return 0 if all(r["success"] for r in results) else 1
 
 
-def _free(r, name):
-    return next((f["value"] for f in r["free_parameters"] if f["name"] == name), None)
-
-
 def table(results):
     names = []
     for r in results:
@@ -48,7 +44,8 @@ def table(results):
         cells = "".join(f"{by_name[n]:>12.2f} s" if n in by_name else f"{'-':>14}"
                         for n in names)
         err = r["ball_goal_error"]
-        phig, vtrag = _free(r, "phig"), _free(r, "vtrag")
+        free = episode.free_values(r)
+        phig, vtrag = free.get("phig"), free.get("vtrag")
         wall = r["refinement_wall_time"]
         lines.append(
             f"{r['scenario']:<20}{r['mode']:<9}{cells}{r['total_executed_duration']:>8.2f} s"
@@ -69,11 +66,11 @@ def summary(results):
     ok = [m for m in by.values() if all(k in m and m[k]["success"] for k in MODES)]
     if not ok:
         return ""
-    mean = {k: sum(m[k]["total_executed_duration"] for m in ok) / len(ok) for k in MODES}
-    imp = lambda base: 100.0 * sum(
-        (m[base]["total_executed_duration"] - m["refined"]["total_executed_duration"]) /
-        m[base]["total_executed_duration"] for m in ok) / len(ok)
-    parts = ", ".join(f"{k} {mean[k]:.2f} s" for k in MODES)
-    return (f"\nmean over {len(ok)} scenarios: {parts}; refined is {imp('greedy'):.1f} % "
-            f"faster than greedy and {imp('default'):.1f} % faster than default "
+    from .experiment import paired_stats   # the statistics of the Table II row
+    times = {k: [m[k]["total_executed_duration"] for m in ok] for k in MODES}
+    vs = {base: paired_stats(times[base], times["refined"]) for base in ("greedy", "default")}
+    parts = ", ".join(f"{k} {sum(times[k]) / len(ok):.2f} s" for k in MODES)
+    return (f"\nmean over {len(ok)} scenarios: {parts}; refined is "
+            f"{100 * vs['greedy']['mean_improvement']:.1f} % faster than greedy and "
+            f"{100 * vs['default']['mean_improvement']:.1f} % faster than default "
             f"(mean of per-scenario improvements)")

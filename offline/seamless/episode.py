@@ -88,6 +88,11 @@ def _unique_free(actions):
     return out
 
 
+def free_values(result):
+    """{name: chosen value} of an episode's free parameters (its JSON object)."""
+    return {f["name"]: f["value"] for f in result["free_parameters"]}
+
+
 def _predicted_total(actions):
     p = [a["predicted_duration"] for a in actions]
     return None if not p or any(v is None for v in p) else sum(p)

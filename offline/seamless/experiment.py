@@ -279,10 +279,6 @@ class Pool:
 
 
 # ---- records ----------------------------------------------------------------------------
-def _free_values(result):
-    return {f["name"]: f["value"] for f in result["free_parameters"]}
-
-
 def _record(result, error=None):
     """The compact per-episode, per-mode record kept in the experiment's JSON."""
     if result is None:
@@ -292,7 +288,7 @@ def _record(result, error=None):
         "success": result["success"],
         "total_executed_duration": result["total_executed_duration"],
         "predicted_total_duration": result["predicted_total_duration"],
-        "free": _free_values(result),
+        "free": episode_mod.free_values(result),
         # approachBall's measured start (dribbler point x, y, heading, speed)
         "approach_start": None if a0 is None else [a0["x"], a0["y"], a0["phi"], a0["vtra"]],
         "actions": [{"name": a["name"], "executed_duration": a["executed_duration"],
@@ -529,8 +525,8 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
         t0 = time.monotonic()
         searches = {}
         for i in [i for i in range(len(paths)) if _all_ok(runs, i)][:k_oracle]:
-            seeds = [(m, (_free_values(runs[(i, m)][0])["phig"],
-                          _free_values(runs[(i, m)][0])["vtrag"])) for m in MODES]
+            chosen = {m: episode_mod.free_values(runs[(i, m)][0]) for m in MODES}
+            seeds = [(m, (chosen[m]["phig"], chosen[m]["vtrag"])) for m in MODES]
             s = _OracleSearch(i, paths[i], seeds, oracle_angles, oracle_speeds, oracle_rounds)
             searches[i] = s
             for p_, v_, src in s.candidates():
@@ -565,7 +561,7 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
         if fig_index is not None:
             for m in ("greedy", "refined"):
                 pool.submit(("fig", m), paths[fig_index], m, want_states=True)
-            v_ref = _free_values(runs[(fig_index, "refined")][0])["vtrag"]
+            v_ref = episode_mod.free_values(runs[(fig_index, "refined")][0])["vtrag"]
             for k in range(oracle_angles):
                 p_ = -math.pi + 2 * math.pi * k / oracle_angles
                 pool.submit(("sweep", p_), paths[fig_index], "default",
@@ -759,7 +755,8 @@ def _all_ok(runs, i):
 
 
 def _choices_differ(runs, i):
-    g, r = _free_values(runs[(i, "greedy")][0]), _free_values(runs[(i, "refined")][0])
+    g = episode_mod.free_values(runs[(i, "greedy")][0])
+    r = episode_mod.free_values(runs[(i, "refined")][0])
     return abs(math.remainder(g["phig"] - r["phig"], 2 * math.pi)) > math.radians(1.0) or \
         abs(g["vtrag"] - r["vtrag"]) > 0.01
 

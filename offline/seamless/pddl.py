@@ -319,14 +319,19 @@ def _read(path):
 
 # ---------------------------------------------------------------- domain
 
+def _define_head(form, path, kind):
+    """The NAME of `(define (KIND NAME) ...)`, kind "domain" or "problem"."""
+    head = _expect_list(form[1] if len(form) > 1 else Lst([], form.line), path,
+                        f"({kind} NAME)", form.line)
+    if len(head) != 2 or head[0] != kind:
+        raise PddlError(path, head.line, f"expected ({kind} NAME) after define")
+    return _name(head[1], path, f"a {kind} name", head.line)
+
+
 def load_domain(path):
     """Parse a domain file; raises PddlError naming the file, the line and what was expected."""
     path, form = _read(path)
-    head = _expect_list(form[1] if len(form) > 1 else Lst([], form.line), path,
-                        "(domain NAME)", form.line)
-    if len(head) != 2 or head[0] != "domain":
-        raise PddlError(path, head.line, "expected (domain NAME) after define")
-    name = _name(head[1], path, "a domain name", head.line)
+    name = _define_head(form, path, "domain")
     requirements, types, constants, predicates, actions = [], {}, {}, {}, {}
     negative_ok = False
     for sec in _sections(form, path, 2):
@@ -441,11 +446,7 @@ def _subtype(types, t, ancestor):
 def load_problem(path, domain):
     """Parse a problem file of `domain`; raises PddlError naming the file and the line."""
     path, form = _read(path)
-    head = _expect_list(form[1] if len(form) > 1 else Lst([], form.line), path,
-                        "(problem NAME)", form.line)
-    if len(head) != 2 or head[0] != "problem":
-        raise PddlError(path, head.line, "expected (problem NAME) after define")
-    name = _name(head[1], path, "a problem name", head.line)
+    name = _define_head(form, path, "problem")
     objects = dict(domain.constants)
     spelling = {c: c for c in domain.constants}
     init, goal = None, None

@@ -15,7 +15,8 @@ CROSS_NM      := arm-none-eabi-nm
 CROSS_BUILD   := $(BUILD)/cross
 CROSS_ARCH    := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 CROSS_CFLAGS  := $(CSTD) -Os $(WARN) -Wconversion -Wmissing-prototypes $(CROSS_ARCH) \
-                 -ffunction-sections -fdata-sections -Iruntime/include -Iruntime/models
+                 -ffunction-sections -fdata-sections -fstack-usage -Iruntime/include \
+                 -Iruntime/models
 CROSS_SRCS    := $(sort $(foreach m,$(RT_MODULES),$(wildcard runtime/src/$(m)/*.c))) \
                  $(RT_MODEL_SRCS)
 CROSS_OBJS    := $(patsubst %.c,$(CROSS_BUILD)/obj/%.o,$(CROSS_SRCS))
@@ -44,7 +45,7 @@ $(CROSS_IMAGE): $(CROSS_BUILD)/obj/runtime/cross/image.o $(CROSS_OBJS)
 	    -o $@ $^ -lm
 
 # Flash: code, constants and the initial values of data; static RAM: data and bss (no
-# heap: the image must not link malloc).
+# heap: the image must not link malloc); and the three largest stack frames of the core.
 cross: $(CROSS_IMAGE)
 	@$(CROSS_SIZE) -t $(CROSS_OBJS) | tail -1 | awk '{ \
 	    printf "cross core (%d objects, arm-none-eabi -Os, Cortex-M4):\n", $(words $(CROSS_OBJS)); \
@@ -56,6 +57,8 @@ cross: $(CROSS_IMAGE)
 	        flash, flash / 1024, $(CROSS_FLASH_MAX) / 1024, ram, ram / 1024, $(CROSS_RAM_MAX) / 1024; \
 	    ok = flash <= $(CROSS_FLASH_MAX) && ram <= $(CROSS_RAM_MAX); \
 	    printf "  goal flash <= 64 KiB, static RAM <= 32 KiB: %s\n", ok ? "met" : "NOT met" }'
+	@cat $(CROSS_BUILD)/obj/runtime/src/*/*.su | sort -t'	' -k2 -n -r | head -3 | \
+	    awk -F'\t' '{ n = split($$1, f, ":"); printf "  stack frame %6d B  %s\n", $$2, f[n] }'
 	@if $(CROSS_NM) $(CROSS_IMAGE) | grep -qwE "malloc|_malloc_r|free|_free_r"; then \
 	    echo "cross image: links the heap (malloc/free)"; exit 1; \
 	else echo "  heap: none linked (no malloc/free in the image)"; fi

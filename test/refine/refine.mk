@@ -10,7 +10,7 @@
 
 REFINE_BUILD  := $(BUILD)/refine
 REFINE_CORE   := $(or $(RT_CORE_LIB),$(BUILD)/runtime/libsr_core.a)
-REFINE_INC    := -Iruntime/include -Iruntime/models -Itest/refine
+REFINE_INC    := -Iruntime/include -Iruntime/models -Itest/refine -Itest/model -Itest/unit
 REFINE_TEST   := $(REFINE_BUILD)/test_refine
 REFINE_BENCH  := $(BUILD)/bin/bench_refine
 REFINE_SAN    := $(REFINE_BUILD)/san/test_refine

@@ -24,36 +24,14 @@
 #include "sr/model.h"
 #include "sr/refine.h"
 
+#include "exec_test.h"  /* bound(), range(): test/unit */
+#include "model_test.h" /* the seeded splitmix64 stream: test/model */
+
 #define RP_PI 3.14159265358979323846
 #define RP_FIELD_X 4.5 /* half length [m] */
 #define RP_FIELD_Y 3.0 /* half width [m] */
 #define RP_V_HI 0.3    /* hand-over speed range [m/s] */
 #define RP_SEED 20070410u
-
-/* splitmix64 */
-static inline uint64_t rp_next(uint64_t *state)
-{
-    uint64_t z = (*state += 0x9e3779b97f4a7c15u);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-    return z ^ (z >> 31);
-}
-
-/* Uniform in [lo, hi). */
-static inline double rp_uniform(uint64_t *state, double lo, double hi)
-{
-    return lo + (hi - lo) * ((double)(rp_next(state) >> 11) * 0x1.0p-53);
-}
-
-static inline sr_chain_param_t rp_bound(int32_t id, double v)
-{
-    return (sr_chain_param_t){.id = id, .is_free = false, .value = v};
-}
-
-static inline sr_chain_param_t rp_range(int32_t id, double lo, double hi)
-{
-    return (sr_chain_param_t){.id = id, .is_free = true, .lo = lo, .hi = hi};
-}
 
 typedef struct {
     double robot[4]; /* x, y, phi, v: the measured start of approachBall */
@@ -65,15 +43,15 @@ typedef struct {
 static inline void rp_soccer_draw(uint64_t *rng, rp_soccer_t *s)
 {
     for (int tries = 0; tries < 1000; ++tries) {
-        s->robot[0] = rp_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
-        s->robot[1] = rp_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
-        s->robot[2] = rp_uniform(rng, -RP_PI, RP_PI);
-        s->robot[3] = rp_uniform(rng, 0.0, 0.5);
-        s->ball[0] = rp_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
-        s->ball[1] = rp_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
-        s->goal[0] = rp_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
-        s->goal[1] = rp_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
-        s->goal[2] = rp_uniform(rng, -RP_PI, RP_PI);
+        s->robot[0] = model_test_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
+        s->robot[1] = model_test_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
+        s->robot[2] = model_test_uniform(rng, -RP_PI, RP_PI);
+        s->robot[3] = model_test_uniform(rng, 0.0, 0.5);
+        s->ball[0] = model_test_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
+        s->ball[1] = model_test_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
+        s->goal[0] = model_test_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
+        s->goal[1] = model_test_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
+        s->goal[2] = model_test_uniform(rng, -RP_PI, RP_PI);
         const double d1 = hypot(s->ball[0] - s->robot[0], s->ball[1] - s->robot[1]);
         const double d2 = hypot(s->goal[0] - s->ball[0], s->goal[1] - s->ball[1]);
         if (d1 >= 0.5 && d1 <= 7.0 && d2 >= 1.0 && d2 <= 6.0)
@@ -87,15 +65,15 @@ static inline sr_status rp_soccer_chain(sr_chain_t *c, const rp_soccer_t *s, int
     sr_chain_reset(c);
     const sr_chain_action_t a = {
         .type = SR_ACTIONS_APPROACH_BALL, .n_params = 8,
-        .params = {rp_bound(1, s->robot[0]), rp_bound(2, s->robot[1]), rp_bound(3, s->robot[2]),
-                   rp_bound(4, s->robot[3]), rp_bound(11, s->ball[0]), rp_bound(12, s->ball[1]),
-                   rp_range(13, -RP_PI, RP_PI), rp_range(14, 0.0, RP_V_HI)}};
+        .params = {bound(1, s->robot[0]), bound(2, s->robot[1]), bound(3, s->robot[2]),
+                   bound(4, s->robot[3]), bound(11, s->ball[0]), bound(12, s->ball[1]),
+                   range(13, -RP_PI, RP_PI), range(14, 0.0, RP_V_HI)}};
     const sr_chain_action_t d = {
         .type = SR_ACTIONS_DRIBBLE_BALL, .n_params = 8,
-        .params = {rp_bound(11, s->ball[0]), rp_bound(12, s->ball[1]),
-                   rp_range(13, -RP_PI, RP_PI), rp_range(14, 0.0, RP_V_HI),
-                   rp_bound(21, s->goal[0]), rp_bound(22, s->goal[1]), rp_bound(23, s->goal[2]),
-                   rp_bound(24, 0.0)}};
+        .params = {bound(11, s->ball[0]), bound(12, s->ball[1]),
+                   range(13, -RP_PI, RP_PI), range(14, 0.0, RP_V_HI),
+                   bound(21, s->goal[0]), bound(22, s->goal[1]), bound(23, s->goal[2]),
+                   bound(24, 0.0)}};
     sr_status st = sr_chain_add(c, &a);
     if (st == SR_OK)
         st = sr_chain_add(c, &d);
@@ -126,11 +104,11 @@ static inline sr_status rp_waypoint_problem(uint64_t *rng, int32_t k,
     if (st != SR_OK)
         return st;
     double wx[RP_MAX_WAYPOINTS + 2], wy[RP_MAX_WAYPOINTS + 2];
-    wx[0] = rp_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
-    wy[0] = rp_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
+    wx[0] = model_test_uniform(rng, -RP_FIELD_X, RP_FIELD_X);
+    wy[0] = model_test_uniform(rng, -RP_FIELD_Y, RP_FIELD_Y);
     for (int32_t i = 1; i <= k + 1; ++i) {
         for (int tries = 0; tries < 1000; ++tries) {
-            const double d = rp_uniform(rng, 1.0, 3.5), a = rp_uniform(rng, -RP_PI, RP_PI);
+            const double d = model_test_uniform(rng, 1.0, 3.5), a = model_test_uniform(rng, -RP_PI, RP_PI);
             wx[i] = wx[i - 1] + d * cos(a);
             wy[i] = wy[i - 1] + d * sin(a);
             if (fabs(wx[i]) <= RP_FIELD_X && fabs(wy[i]) <= RP_FIELD_Y)
@@ -151,11 +129,11 @@ static inline sr_status rp_waypoint_problem(uint64_t *rng, int32_t k,
         p->hi[v] = RP_V_HI;
         p->x0[v] = RP_V_HI;
     }
-    const double phi0 = rp_uniform(rng, -RP_PI, RP_PI), v0 = rp_uniform(rng, 0.0, 0.5);
-    const double phig = rp_uniform(rng, -RP_PI, RP_PI);
+    const double phi0 = model_test_uniform(rng, -RP_PI, RP_PI), v0 = model_test_uniform(rng, 0.0, 0.5);
+    const double phig = model_test_uniform(rng, -RP_PI, RP_PI);
     for (int32_t leg = 0; leg <= k; ++leg) {
         sr_refine_term_t *t = &p->terms[leg];
-        t->model = leg == 0 || (rp_next(rng) & 1u) ? approach : dribble;
+        t->model = leg == 0 || (model_test_next(rng) & 1u) ? approach : dribble;
         t->n_params = SR_ACTIONS_N_PARAMS;
         for (int32_t i = 0; i < SR_ACTIONS_N_PARAMS; ++i)
             t->var[i] = SR_REFINE_NO_VAR;

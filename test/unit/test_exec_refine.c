@@ -45,13 +45,14 @@ typedef struct {
 
 static sr_model_registry_t models;
 
-static void run(int32_t mode, bool with_models, episode_t *out)
+/* Runs a validated, filled chain on the test plant (robot at the origin, ball at (3, 1))
+ * until it ends or max_ticks pass. */
+static void run_chain(const sr_chain_t *chain, bool with_models, int max_ticks,
+                      episode_t *out)
 {
     static sr_exec_t exec;
-    static sr_chain_t chain;
     sr_config_t cfg;
     sr_config_default(&cfg);
-    soccer_chain(&chain, mode);
     sr_clock_manual_t manual;
     sr_clock_t clock;
     sr_clock_init_manual(&clock, &manual, 0);
@@ -59,10 +60,10 @@ static void run(int32_t mode, bool with_models, episode_t *out)
     assert_int_equal(sr_exec_init(&exec, &cfg, &clock, record, &out->events, NULL), SR_OK);
     /* No wall clock: the budget alone ends each refinement, so runs are reproducible. */
     assert_int_equal(sr_exec_set_models(&exec, with_models ? &models : NULL, NULL, NULL), SR_OK);
-    assert_int_equal(sr_exec_load(&exec, &chain), SR_OK);
+    assert_int_equal(sr_exec_load(&exec, chain), SR_OK);
     plant_t p;
     plant_init(&p, 0, 0, 0, 0, 3, 1);
-    for (int k = 0; k < MAX_TICKS; ++k) {
+    for (int k = 0; k < max_ticks; ++k) {
         sr_clock_manual_set(&manual, (int64_t)k * SR_CONTROL_PERIOD_US);
         sr_actions_state_t s;
         plant_state(&p, &s);
@@ -73,6 +74,13 @@ static void run(int32_t mode, bool with_models, episode_t *out)
             break;
         plant_step(&p, &cmd, cfg.dt);
     }
+}
+
+static void run(int32_t mode, bool with_models, episode_t *out)
+{
+    static sr_chain_t chain;
+    soccer_chain(&chain, mode);
+    run_chain(&chain, with_models, MAX_TICKS, out);
 }
 
 static int setup(void **state)
@@ -157,11 +165,8 @@ static void test_refinement_reproducible(void **state)
 static void test_replans_at_each_switch(void **state)
 {
     (void)state;
-    static sr_exec_t exec;
     static sr_chain_t chain;
-    static events_t evs;
-    sr_config_t cfg;
-    sr_config_default(&cfg);
+    static episode_t e;
     sr_chain_reset(&chain);
     const sr_chain_action_t a = {
         .type = SR_ACTIONS_APPROACH_BALL, .n_params = 8,
@@ -180,36 +185,19 @@ static void test_replans_at_each_switch(void **state)
     sr_chain_add(&chain, &d2);
     assert_int_equal(sr_chain_validate(&chain), SR_OK);
     assert_int_equal(sr_chain_fill(&chain, SR_CHAIN_MODE_REFINED), SR_OK);
-    sr_clock_manual_t manual;
-    sr_clock_t clock;
-    sr_clock_init_manual(&clock, &manual, 0);
-    memset(&evs, 0, sizeof evs);
-    assert_int_equal(sr_exec_init(&exec, &cfg, &clock, record, &evs, NULL), SR_OK);
-    assert_int_equal(sr_exec_set_models(&exec, &models, NULL, NULL), SR_OK);
-    assert_int_equal(sr_exec_load(&exec, &chain), SR_OK);
-    plant_t p;
-    plant_init(&p, 0, 0, 0, 0, 3, 1);
-    sr_status st = SR_OK;
-    for (int k = 0; k < MAX_TICKS * 2 && st == SR_OK; ++k) {
-        sr_clock_manual_set(&manual, (int64_t)k * SR_CONTROL_PERIOD_US);
-        sr_actions_state_t s;
-        plant_state(&p, &s);
-        sr_actions_cmd_t cmd;
-        st = sr_exec_step(&exec, &s, k, &cmd);
-        if (st == SR_OK)
-            plant_step(&p, &cmd, cfg.dt);
-    }
-    assert_int_equal(st, SR_DONE);
-    assert_int_equal(evs.n, 3);
-    assert_int_equal(evs.ev[0].refine_n_vars, 4);
-    assert_int_equal(evs.ev[1].refine_n_vars, 2);
-    assert_int_equal(evs.ev[2].refine_n_vars, 0);
+    run_chain(&chain, true, 2 * MAX_TICKS, &e);
+    const events_t *evs = &e.events;
+    assert_int_equal(e.status, SR_DONE);
+    assert_int_equal(evs->n, 3);
+    assert_int_equal(evs->ev[0].refine_n_vars, 4);
+    assert_int_equal(evs->ev[1].refine_n_vars, 2);
+    assert_int_equal(evs->ev[2].refine_n_vars, 0);
     for (int i = 0; i < 2; ++i) {
-        assert_int_equal(evs.ev[i].refine_status, SR_OK);
-        assert_true(evs.ev[i].refine_cost <= evs.ev[i].refine_cost_start);
+        assert_int_equal(evs->ev[i].refine_status, SR_OK);
+        assert_true(evs->ev[i].refine_cost <= evs->ev[i].refine_cost_start);
     }
     /* The way-point's values chosen at the switch are the ones the first dribble ran to. */
-    const double *d1p = evs.ev[1].param;
+    const double *d1p = evs->ev[1].param;
     assert_true(fabs(d1p[SR_ACTIONS_P_PHIG]) <= PI);
     assert_true(d1p[SR_ACTIONS_P_VTRAG] >= 0.0 && d1p[SR_ACTIONS_P_VTRAG] <= 0.3);
 }
