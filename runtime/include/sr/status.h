@@ -33,7 +33,16 @@ extern "C" {
     X(SR_E_BALL_LOST,    -15, "the ball left the dribbler during dribbleBall")             \
     X(SR_E_DECODE,       -16, "a message failed to decode (truncated, wrong type)")        \
     X(SR_E_IO,           -17, "transport error")                                           \
-    X(SR_E_NO_MODEL,     -18, "no action model for this action type: run make models")
+    X(SR_E_NO_MODEL,     -18, "no action model for this action type: run make models")  \
+    X(SR_E_PLAN_DOMAIN,  -19, "plan for an unknown domain or binding-table ABI")           \
+    X(SR_E_PLAN_OPERATOR, -20, "plan step with an operator the binding table does not know") \
+    X(SR_E_PLAN_ARITY,   -21, "plan step with the wrong number of arguments")              \
+    X(SR_E_PLAN_SYMBOL,  -22, "plan argument names an unknown symbol or one of the wrong type") \
+    X(SR_E_PLAN_LINK,    -23, "causal link that the binding table or the step order rejects") \
+    X(SR_E_NO_CONTROLLER, -24, "plan operator without a controller in this runtime") \
+    X(SR_E_UNREACHABLE,  -25, "the point is out of the arm's reach (off its sphere)")      \
+    X(SR_E_JOINT_LIMIT,  -26, "the solution lies outside the joint limits")               \
+    X(SR_E_SINGULAR,     -27, "singular pose: the Jacobian has (nearly) lost rank")
 
 #define SR_STATUS_ENUM_(name, value, text) name = (value),
 typedef enum { SR_STATUS_LIST(SR_STATUS_ENUM_) } sr_status;

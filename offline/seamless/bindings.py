@@ -1,0 +1,538 @@
+"""Binding tables: from a domain's PDDL operators and causal links to executable actions.
+
+One source per domain, offline/domains/<domain>/bindings.json, next to its domain.pddl
+(docs/planning.md, "Binding tables"). It says, per PDDL operator, which controller runs it
+and where each of the controller's parameters comes from (the measured state, a coordinate
+of an argument's anchored symbol, a free range, a constant); and, per (consumer operator,
+precondition), the ranges that precondition puts on the producing step's end-state
+parameters and which of those the consumer's start shares (one parameter id). A
+producer's free range is the intersection over all its outgoing links.
+
+The same file generates both sides:
+  * Python: `load(domain)` -> Bindings, `instantiate(...)` -> the executable chain, used by
+    `seamless plan --json` and the planner node (which sends the plan, not the chain);
+  * C: `c_files()` -> runtime/bindings/ (`seamless bindings`; `--check` in make test), the
+    integer-id tables that runtime/src/plan/plan.c instantiates from, with the generated-code
+    conventions of STYLE.md (banner, sha256 of the source, exact hex floats, ABI lock,
+    sorted order, identical bytes on every run).
+
+Ids: symbol kinds are the domain's PDDL types in sorted order; operators in sorted order of
+their names; preconditions (link rules) in sorted order of (consumer, precondition).
+"""
+import hashlib
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import pddl
+from .planner import DOMAINS
+
+FORMAT = "seamless-bindings/1"
+GENERATOR = "seamless.bindings"
+GENERATOR_VERSION = 1
+PLAN_ABI = 1  # = SR_PLAN_ABI in runtime/include/sr/plan.h
+REGENERATE = "seamless bindings (make bindings)"
+OUT_DIR = Path(__file__).resolve().parents[2] / "runtime" / "bindings"
+
+PARAMS = ("x", "y", "phi", "vtra", "xg", "yg", "phig", "vtrag")   # sr/actions.h order
+N_START = 4
+COORDS = ("x", "y", "phi", "v")
+# Controllers of this runtime, by name: sr_actions_type values (action_t.ACTION_*).
+CONTROLLERS = {"goToPose": 1, "approachBall": 2, "dribbleBall": 3}
+MAX_SYMBOLS, MAX_STEPS, MAX_ARGS, MAX_LINKS, MAX_RANGES, MAX_SHARED = 16, 8, 4, 32, 4, 4
+SRC_MEASURED, SRC_ARG, SRC_FREE, SRC_CONST = 0, 1, 2, 3
+
+
+class BindingError(ValueError):
+    """A binding table is malformed or does not fit its domain; names the file and field."""
+
+
+@dataclass(frozen=True)
+class Rule:
+    """Where one controller parameter comes from."""
+    source: int
+    arg: int = -1          # argument index (SRC_ARG, relative SRC_FREE)
+    coord: int = 0
+    value: float = 0.0     # SRC_CONST
+    lo: float = 0.0        # SRC_FREE, relative to the coordinate when arg >= 0
+    hi: float = 0.0
+    at_end: bool = False   # bound to end_value in the plan's last step
+    end_value: float = 0.0
+
+
+@dataclass(frozen=True)
+class Operator:
+    id: int
+    name: str
+    action_type: int       # 0: no controller in this runtime
+    controller: str        # its name, or None
+    args: tuple            # ((variable, type), ...) as in the domain
+    rules: tuple           # Rule per PARAMS entry; () without controller
+
+
+@dataclass(frozen=True)
+class Range:
+    param: int
+    lo: float
+    hi: float
+    arg: int = -1          # the consumer's argument it is relative to
+    coord: int = 0
+
+
+@dataclass(frozen=True)
+class LinkRule:
+    id: int
+    consumer: int          # operator id
+    precondition: str      # as written in the domain
+    index: int             # its position in the consumer's precondition list
+    ranges: tuple          # Range
+    shared: tuple          # ((producer param, consumer param), ...)
+
+
+@dataclass(frozen=True)
+class Bindings:
+    domain: pddl.Domain
+    id: int
+    name: str
+    path: str
+    sha256: str
+    kinds: tuple           # PDDL types, by kind id
+    operators: tuple       # Operator, by id
+    links: tuple           # LinkRule, by id
+
+    def operator(self, name):
+        for op in self.operators:
+            if op.name.lower() == name.lower():
+                return op
+        raise KeyError(name)
+
+    def link_rule(self, op_id, index):
+        for lk in self.links:
+            if lk.consumer == op_id and lk.index == index:
+                return lk
+        return None
+
+
+def _number(v, where):
+    if isinstance(v, str) and v in ("pi", "-pi"):
+        return math.pi if v == "pi" else -math.pi
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise BindingError(f"{where}: expected a finite number or \"pi\"/\"-pi\", got {v!r}")
+    return float(v)
+
+
+def _pair(v, where):
+    if not isinstance(v, list) or len(v) != 2:
+        raise BindingError(f"{where}: expected [lo, hi], got {v!r}")
+    lo, hi = _number(v[0], where + "[0]"), _number(v[1], where + "[1]")
+    if lo > hi:
+        raise BindingError(f"{where}: empty range [{lo:g}, {hi:g}]")
+    return lo, hi
+
+
+def _arg_index(action, name, where):
+    names = [p for p, _ in action.parameters]
+    if name not in names:
+        raise BindingError(f"{where}: {name!r} is not a parameter of {action.name} "
+                           f"({', '.join(names)})")
+    return names.index(name)
+
+
+def _coord(v, where):
+    if v not in COORDS:
+        raise BindingError(f"{where}: coord must be one of {', '.join(COORDS)}, got {v!r}")
+    return COORDS.index(v)
+
+
+def _rule(spec, action, where):
+    if spec == "measured":
+        return Rule(SRC_MEASURED)
+    if not isinstance(spec, dict):
+        raise BindingError(f"{where}: expected \"measured\" or an object, got {spec!r}")
+    known = {"arg", "coord", "free", "const", "at_end", "why"}
+    extra = sorted(set(spec) - known)
+    if extra:
+        raise BindingError(f"{where}: unknown field {extra[0]!r}")
+    arg = _arg_index(action, spec["arg"], where + ".arg") if "arg" in spec else -1
+    coord = _coord(spec.get("coord", "x"), where + ".coord")
+    end = {}
+    if "at_end" in spec:
+        end = {"at_end": True, "end_value": _number(spec["at_end"], where + ".at_end")}
+    if "free" in spec:
+        lo, hi = _pair(spec["free"], where + ".free")
+        return Rule(SRC_FREE, arg, coord, lo=lo, hi=hi, **end)
+    if "const" in spec:
+        return Rule(SRC_CONST, value=_number(spec["const"], where + ".const"), **end)
+    if arg < 0:
+        raise BindingError(f"{where}: needs \"arg\", \"free\" or \"const\"")
+    return Rule(SRC_ARG, arg, coord, **end)
+
+
+def _param(name, where):
+    if name not in PARAMS:
+        raise BindingError(f"{where}: unknown parameter {name!r} (one of {', '.join(PARAMS)})")
+    return PARAMS.index(name)
+
+
+def load(domain_name):
+    """The Bindings of offline/domains/<domain_name>/, checked against its domain.pddl."""
+    base = DOMAINS / domain_name
+    return load_file(base / "bindings.json", base / "domain.pddl")
+
+
+def load_file(path, domain_path):
+    path = Path(path)
+    raw = path.read_bytes()
+    src = f"{path.parent.name}/{path.name}"   # as in offline/domains/: no absolute path
+    try:
+        spec = json.loads(raw)
+    except json.JSONDecodeError as e:
+        raise BindingError(f"{src}:{e.lineno}: {e.msg}") from None
+    domain = pddl.load_domain(domain_path)
+
+    def need(obj, key, where):
+        if not isinstance(obj, dict) or key not in obj:
+            raise BindingError(f"{src}: {where}{key}: missing")
+        return obj[key]
+
+    if need(spec, "format", "") != FORMAT:
+        raise BindingError(f"{src}: format: expected {FORMAT!r}, got {spec['format']!r}")
+    if need(spec, "domain", "") != domain.name:
+        raise BindingError(f"{src}: domain: {spec['domain']!r} but {domain_path} defines "
+                           f"{domain.name!r}")
+    dom_id = need(spec, "id", "")
+    if isinstance(dom_id, bool) or not isinstance(dom_id, int) or not 0 < dom_id < 2**31:
+        raise BindingError(f"{src}: id: expected a positive integer, got {dom_id!r}")
+    kinds = tuple(sorted(t for t in domain.types if t != "object"))
+
+    ops_spec = need(spec, "operators", "")
+    names = sorted(ops_spec, key=str.lower)
+    missing = sorted(set(a.name for a in domain.actions.values()) - set(ops_spec))
+    if missing:
+        raise BindingError(f"{src}: operators: {missing[0]} of the domain has no binding")
+    operators = []
+    for i, name in enumerate(names):
+        where = f"{src}: operators.{name}"
+        action = domain.actions.get(name.lower())
+        if action is None:
+            raise BindingError(f"{where}: the domain has no action {name!r}")
+        if len(action.parameters) > MAX_ARGS:
+            raise BindingError(f"{where}: more than {MAX_ARGS} parameters")
+        o = ops_spec[name]
+        ctrl = need(o, "controller", f"operators.{name}.")
+        params = need(o, "params", f"operators.{name}.")
+        if ctrl is None:
+            if params:
+                raise BindingError(f"{where}.params: an operator without controller has none")
+            operators.append(Operator(i, action.name, 0, None, action.parameters, ()))
+            continue
+        if ctrl not in CONTROLLERS:
+            raise BindingError(f"{where}.controller: {ctrl!r} is not a controller of this "
+                               f"runtime ({', '.join(sorted(CONTROLLERS))})")
+        extra = sorted(set(params) - set(PARAMS))
+        if extra:
+            raise BindingError(f"{where}.params.{extra[0]}: unknown parameter")
+        rules = []
+        for k, p in enumerate(PARAMS):
+            if p not in params:
+                raise BindingError(f"{where}.params.{p}: missing")
+            r = _rule(params[p], action, f"{where}.params.{p}")
+            if r.source == SRC_MEASURED and k >= N_START:
+                raise BindingError(f"{where}.params.{p}: only start parameters are measured")
+            rules.append(r)
+        operators.append(Operator(i, action.name, CONTROLLERS[ctrl], ctrl,
+                                  action.parameters, tuple(rules)))
+    by_name = {op.name.lower(): op for op in operators}
+
+    links = []
+    seen = set()
+    for j, lk in enumerate(need(spec, "links", "")):
+        where = f"{src}: links[{j}]"
+        cname = need(lk, "consumer", f"links[{j}].")
+        if cname.lower() not in by_name:
+            raise BindingError(f"{where}.consumer: unknown operator {cname!r}")
+        op = by_name[cname.lower()]
+        action = domain.actions[cname.lower()]
+        pre = need(lk, "precondition", f"links[{j}].")
+        texts = [str(x) for x in action.precondition]
+        if pre not in texts:
+            raise BindingError(f"{where}.precondition: {pre!r} is not a precondition of "
+                               f"{action.name} ({' '.join(texts)})")
+        if (op.id, pre) in seen:
+            raise BindingError(f"{where}: ({cname}, {pre}) bound twice")
+        seen.add((op.id, pre))
+        ranges = []
+        for pname, r in sorted(need(lk, "ranges", f"links[{j}].").items(),
+                               key=lambda kv: PARAMS.index(kv[0]) if kv[0] in PARAMS else -1):
+            w = f"{where}.ranges.{pname}"
+            k = _param(pname, w)
+            if k < N_START:
+                raise BindingError(f"{w}: a link constrains the producer's end state "
+                                   f"({', '.join(PARAMS[N_START:])})")
+            if not isinstance(r, dict) or "range" not in r:
+                raise BindingError(f"{w}: expected {{\"range\": [lo, hi], ...}}")
+            lo, hi = _pair(r["range"], w + ".range")
+            arg = _arg_index(action, r["arg"], w + ".arg") if "arg" in r else -1
+            ranges.append(Range(k, lo, hi, arg, _coord(r.get("coord", "x"), w + ".coord")))
+        if len(ranges) > MAX_RANGES:
+            raise BindingError(f"{where}.ranges: more than {MAX_RANGES}")
+        shared = []
+        for pp, cp in sorted(need(lk, "shared", f"links[{j}].").items(),
+                             key=lambda kv: PARAMS.index(kv[0]) if kv[0] in PARAMS else -1):
+            a, b = _param(pp, f"{where}.shared"), _param(cp, f"{where}.shared.{pp}")
+            if a < N_START or b >= N_START:
+                raise BindingError(f"{where}.shared.{pp}: shares a producer's end-state "
+                                   f"parameter with a consumer's start parameter")
+            if op.action_type == 0:
+                raise BindingError(f"{where}.shared: {cname} has no controller, no parameters")
+            shared.append((a, b))
+        if len(shared) > MAX_SHARED:
+            raise BindingError(f"{where}.shared: more than {MAX_SHARED}")
+        links.append((op.name.lower(), pre, op.id, texts.index(pre), tuple(ranges),
+                      tuple(shared)))
+    links.sort(key=lambda t: (t[0], t[1]))
+    rules = tuple(LinkRule(i, t[2], t[1], t[3], t[4], t[5]) for i, t in enumerate(links))
+    return Bindings(domain, dom_id, domain.name, src, hashlib.sha256(raw).hexdigest(),
+                    kinds, tuple(operators), rules)
+
+
+def shipped():
+    """The Bindings of every domain under offline/domains/ that has a bindings.json."""
+    return [load(p.parent.name) for p in sorted(DOMAINS.glob("*/bindings.json"))]
+
+
+# ---------------------------------------------------------------- instantiation (Python side)
+
+class InstantiationError(ValueError):
+    """The plan does not fit the binding table (the runtime's SR_E_PLAN_* codes)."""
+
+    def __init__(self, status, message, step=0, link=-1):
+        super().__init__(message)
+        self.status, self.step, self.link = status, step, link
+
+
+@dataclass
+class ChainParam:
+    id: int
+    free: bool
+    value: float
+    lo: float
+    hi: float
+
+
+def _start_params(action_type, measured):
+    """sr_actions_start_params: approachBall/dribbleBall start at the dribbler point."""
+    x, y, phi, v = measured
+    if action_type in (2, 3):
+        from .soccer import dribbler_point
+        x, y = dribbler_point(x, y, phi)
+    return (x, y, phi, v)
+
+
+def instantiate(b, symbols, steps, links, measured):
+    """The executable chain, as the runtime builds it (runtime/src/plan/plan.c).
+
+    symbols: [(kind, (x, y, phi, v))]; steps: [(op id, (symbol index, ...))];
+    links: [(producer, consumer, link-rule id, ((param, lo, hi), ...))] (the message's);
+    measured: the robot's (x, y, phi, v). Returns [(action_type, [ChainParam] * 8)] with
+    ranges intersected per id; raises InstantiationError."""
+    W = len(PARAMS)
+    chain = []
+    n = len(steps)
+    for k, (op_id, args) in enumerate(steps, start=1):
+        op = b.operators[op_id]
+        if op.action_type == 0:
+            raise InstantiationError("SR_E_NO_CONTROLLER", f"step {k}: {op.name} has no "
+                                     "controller in this runtime", step=k)
+        start = _start_params(op.action_type, measured) if k == 1 else None
+        params = []
+        for i, r in enumerate(op.rules):
+            pid = k * W + i
+            coord = symbols[args[r.arg]][1][r.coord] if r.arg >= 0 else 0.0
+            if r.at_end and k == n:
+                params.append(ChainParam(pid, False, r.end_value, 0, 0))
+            elif r.source == SRC_MEASURED:
+                params.append(ChainParam(pid, False, start[i], 0, 0) if start else
+                              ChainParam(pid, None, 0.0, 0, 0))   # must be shared
+            elif r.source == SRC_ARG:
+                params.append(ChainParam(pid, False, coord, 0, 0))
+            elif r.source == SRC_CONST:
+                params.append(ChainParam(pid, False, r.value, 0, 0))
+            else:
+                params.append(ChainParam(pid, True, 0.0, r.lo + coord, r.hi + coord))
+        chain.append((op.action_type, params))
+    for li, (prod, cons, rule_id, msg_ranges) in enumerate(links):
+        if prod == 0:
+            continue
+        rule = b.links[rule_id]
+        _, cargs = steps[cons - 1]
+        pparams = chain[prod - 1][1]
+        cuts = [(r.param, r.lo + (symbols[cargs[r.arg]][1][r.coord] if r.arg >= 0 else 0.0),
+                 r.hi + (symbols[cargs[r.arg]][1][r.coord] if r.arg >= 0 else 0.0))
+                for r in rule.ranges]
+        cuts += list(msg_ranges)
+        for param, lo, hi in cuts:
+            p = pparams[param]
+            if p.free:
+                p.lo, p.hi = max(p.lo, lo), min(p.hi, hi)
+                if p.lo > p.hi:
+                    raise InstantiationError("SR_E_RANGE_EMPTY", f"link {li}: the ranges on "
+                                             f"step {prod}'s {PARAMS[param]} do not intersect",
+                                             step=prod, link=li)
+            elif not lo <= p.value <= hi:
+                raise InstantiationError("SR_E_OUT_OF_RANGE", f"link {li}: step {prod}'s "
+                                         f"{PARAMS[param]} = {p.value:g} outside "
+                                         f"[{lo:g}, {hi:g}]", step=prod, link=li)
+        cparams = chain[cons - 1][1]
+        for pp, cp in rule.shared:
+            src = pparams[pp]
+            cparams[cp] = src   # one id, one object: later cuts apply to both
+    for k, (_, params) in enumerate(chain, start=1):
+        for i, p in enumerate(params):
+            if p.free is None:
+                raise InstantiationError("SR_E_PLAN_LINK", f"step {k}: start parameter "
+                                         f"{PARAMS[i]} is neither measured nor shared by a "
+                                         "link", step=k)
+    return chain
+
+
+# ---------------------------------------------------------------- C generation
+
+def _c_double(v):
+    v = float(v)
+    if not math.isfinite(v):
+        raise ValueError(f"{v} has no C literal in a binding table")
+    return v.hex()
+
+
+def _c_string(s):
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _banner(filename, title, lines):
+    body = [f"{filename}: {title}", "",
+            f"GENERATED FILE, DO NOT EDIT. Regenerate with `{REGENERATE}`.",
+            f"generator: {GENERATOR} {GENERATOR_VERSION}, plan ABI {PLAN_ABI}", *lines]
+    out = ["/* " + body[0].replace("*/", "* /")]
+    out += [" *" + (" " + s.replace("*/", "* /") if s else "") for s in body[1:]]
+    return "\n".join(out) + " */\n"
+
+
+def _abi_check(filename):
+    return (f"#if SR_PLAN_ABI != {PLAN_ABI}\n"
+            f"#error \"plan ABI mismatch: regenerate with {REGENERATE} "
+            f"({filename} was generated for plan ABI {PLAN_ABI})\"\n"
+            "#endif\n")
+
+
+def _domain_c(b):
+    fn = f"sr_bindings_{b.name}.c"
+    sym = f"sr_bindings_{b.name}"
+    out = [_banner(fn, f"the binding table of the {b.name} domain (id {b.id}).",
+                   [f"source: offline/domains/{b.path}, sha256 {b.sha256}"]),
+           '#include "sr_bindings.h"', "", _abi_check(fn)]
+    out.append(f"static const char *const kinds[{len(b.kinds)}] = {{")
+    out += [f"    {_c_string(k)}, /* kind {i} */" for i, k in enumerate(b.kinds)]
+    out.append("};\n")
+    out.append(f"static const sr_plan_operator_t ops[{len(b.operators)}] = {{")
+    for op in b.operators:
+        kinds = [b.kinds.index(t) for _, t in op.args] + [0] * (MAX_ARGS - len(op.args))
+        out.append(f"    {{ /* operator {op.id}: ({op.name} "
+                   f"{' '.join(v for v, _ in op.args)}) -> {op.controller or 'no controller'} */")
+        out.append(f"        .name = {_c_string(op.name)}, .action_type = {op.action_type}, "
+                   f".arity = {len(op.args)},")
+        out.append(f"        .arg_kind = {{{', '.join(map(str, kinds))}}},")
+        out.append(f"        .n_params = {len(op.rules)},")
+        if op.rules:
+            out.append("        .params = {")
+            for p, r in zip(PARAMS, op.rules):
+                out.append(f"            {{.source = {r.source}, .arg = {r.arg}, "
+                           f".coord = {r.coord}, .value = {_c_double(r.value)}, "
+                           f".lo = {_c_double(r.lo)}, .hi = {_c_double(r.hi)}, "
+                           f".at_end = {int(r.at_end)}, .end_value = "
+                           f"{_c_double(r.end_value)}}}, /* {p} */")
+            out.append("        },")
+        out.append("    },")
+    out.append("};\n")
+    n_links = max(1, len(b.links))   # C has no empty arrays
+    out.append(f"static const sr_plan_link_rule_t links[{n_links}] = {{")
+    for lk in b.links:
+        rs = list(lk.ranges)
+        pad = MAX_RANGES - len(rs)
+        out.append(f"    {{ /* precondition {lk.id}: {b.operators[lk.consumer].name} "
+                   f"{lk.precondition} */")
+        out.append(f"        .precondition = {_c_string(lk.precondition)}, "
+                   f".consumer_op = {lk.consumer}, .n_ranges = {len(rs)},")
+        out.append("        .range_param = {" + ", ".join(
+            [str(r.param) for r in rs] + ["0"] * pad) + "},")
+        out.append("        .range_arg = {" + ", ".join(
+            [str(r.arg) for r in rs] + ["-1"] * pad) + "},")
+        out.append("        .range_coord = {" + ", ".join(
+            [str(r.coord) for r in rs] + ["0"] * pad) + "},")
+        out.append("        .lo = {" + ", ".join(
+            [_c_double(r.lo) for r in rs] + ["0x0.0p+0"] * pad) + "},")
+        out.append("        .hi = {" + ", ".join(
+            [_c_double(r.hi) for r in rs] + ["0x0.0p+0"] * pad) + "},")
+        sp = MAX_SHARED - len(lk.shared)
+        out.append(f"        .n_shared = {len(lk.shared)},")
+        out.append("        .shared_producer = {" + ", ".join(
+            [str(a) for a, _ in lk.shared] + ["0"] * sp) + "},")
+        out.append("        .shared_consumer = {" + ", ".join(
+            [str(c) for _, c in lk.shared] + ["0"] * sp) + "},")
+        out.append("    },")
+    if not b.links:
+        out.append("    {0},")
+    out.append("};\n")
+    out.append(f"const sr_plan_domain_t {sym} = {{")
+    out.append(f"    .abi = {PLAN_ABI}, .id = {b.id}, .name = {_c_string(b.name)},")
+    out.append(f"    .n_kinds = {len(b.kinds)}, .kind_names = kinds,")
+    out.append(f"    .n_ops = {len(b.operators)}, .ops = ops,")
+    out.append(f"    .n_links = {len(b.links)}, .links = links,")
+    out.append("};")
+    return fn, "\n".join(out) + "\n"
+
+
+def c_files(all_bindings=None):
+    """{filename: text} of runtime/bindings/: one table per domain and the index."""
+    bs = sorted(all_bindings if all_bindings is not None else shipped(), key=lambda b: b.name)
+    ids = [b.id for b in bs]
+    if len(set(ids)) != len(ids):
+        raise BindingError(f"two domains share an id: {sorted(ids)}")
+    files = dict(_domain_c(b) for b in bs)
+    srcs = [f"{b.name}: offline/domains/{b.path}, sha256 {b.sha256}" for b in bs]
+    h = [_banner("sr_bindings.h", "every generated binding table (sr/plan.h).", srcs),
+         "#ifndef SR_BINDINGS_H", "#define SR_BINDINGS_H", "", '#include "sr/plan.h"', "",
+         _abi_check("sr_bindings.h"), f"#define SR_BINDINGS_COUNT {len(bs)}", ""]
+    h += [f"extern const sr_plan_domain_t sr_bindings_{b.name};" for b in bs]
+    h += ["", "#endif /* SR_BINDINGS_H */"]
+    files["sr_bindings.h"] = "\n".join(h) + "\n"
+    c = [_banner("sr_bindings.c", "the index of the binding tables, by domain name.", srcs),
+         '#include "sr_bindings.h"', "", _abi_check("sr_bindings.c"),
+         "static const sr_plan_domain_t *const all[SR_BINDINGS_COUNT] = {"]
+    c += [f"    &sr_bindings_{b.name}, /* id {b.id} */" for b in bs]
+    c += ["};", "",
+          "int32_t sr_plan_n_domains(void)", "{", "    return SR_BINDINGS_COUNT;", "}", "",
+          "const sr_plan_domain_t *sr_plan_domain(int32_t index)", "{",
+          "    return index >= 0 && index < SR_BINDINGS_COUNT ? all[index] : 0;", "}"]
+    files["sr_bindings.c"] = "\n".join(c) + "\n"
+    return files
+
+
+def write(out_dir=OUT_DIR, check=False):
+    """Writes runtime/bindings/ (or, with check, reports the files that differ)."""
+    out_dir = Path(out_dir)
+    files = c_files()
+    stale = []
+    for name, text in sorted(files.items()):
+        p = out_dir / name
+        if check:
+            if not p.exists() or p.read_text() != text:
+                stale.append(name)
+        else:
+            out_dir.mkdir(parents=True, exist_ok=True)
+            p.write_text(text)
+    if check:
+        extra = sorted(p.name for p in out_dir.glob("sr_bindings*") if p.name not in files)
+        stale += extra
+    return sorted(files), stale
