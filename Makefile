@@ -79,6 +79,7 @@ include sim/sim.mk
 include test/test.mk
 include test/refine/refine.mk
 include runtime/cross/cross.mk
+include runtime/shim/shim.mk
 
 .PHONY: all
 all: lcm runtime sim
@@ -88,7 +89,8 @@ all: lcm runtime sim
 demo: all
 	@$(VENV)/bin/seamless demo
 
-test: all test-runtime test-refine test-sim test-models check-models test-python
+test: all test-runtime test-refine test-sim test-models check-models check-bindings test-shim \
+      test-python
 
 # Action models: babble the shipped actions in the simulator, train, generate the C into
 # runtime/models/ (logs and babbling summaries in runtime/models/data/). Commit the result.
@@ -96,6 +98,15 @@ test: all test-runtime test-refine test-sim test-models check-models test-python
 models: all
 	@$(VENV)/bin/seamless babble-all
 	@$(VENV)/bin/seamless train
+
+# Binding tables: offline/domains/*/bindings.json -> runtime/bindings/ (docs/planning.md).
+# Commit the result; make test checks that the committed C is what the tables generate.
+.PHONY: bindings check-bindings
+bindings: $(DEPS_STAMP)
+	@$(VENV)/bin/seamless bindings
+
+check-bindings: $(DEPS_STAMP)
+	@$(VENV)/bin/seamless bindings --check
 
 # The committed C must be exactly what the committed logs generate.
 check-models: all

@@ -371,6 +371,12 @@ def instantiate(b, symbols, steps, links, measured):
         cuts = [(r.param, r.lo + (symbols[cargs[r.arg]][1][r.coord] if r.arg >= 0 else 0.0),
                  r.hi + (symbols[cargs[r.arg]][1][r.coord] if r.arg >= 0 else 0.0))
                 for r in rule.ranges]
+        named = {r.param for r in rule.ranges}
+        for param, _, _ in msg_ranges:
+            if param not in named:
+                raise InstantiationError("SR_E_PLAN_LINK", f"link {li}: a range on "
+                                         f"{PARAMS[param]}, which {rule.precondition} does "
+                                         "not constrain", step=cons, link=li)
         cuts += list(msg_ranges)
         for param, lo, hi in cuts:
             p = pparams[param]
@@ -536,3 +542,41 @@ def write(out_dir=OUT_DIR, check=False):
         extra = sorted(p.name for p in out_dir.glob("sr_bindings*") if p.name not in files)
         stale += extra
     return sorted(files), stale
+
+
+def by_id(domain_id):
+    """The shipped Bindings with this id (plan_t.domain), or None."""
+    return next((b for b in shipped() if b.id == domain_id), None)
+
+
+def instantiate_message(m, measured):
+    """bindings.instantiate of a received plan_t: the chain the runtime builds from it."""
+    b = by_id(m.domain)
+    if b is None:
+        raise InstantiationError("SR_E_PLAN_DOMAIN", f"no binding table with id {m.domain}")
+    symbols = [(s.kind, tuple(s.coord)) for s in m.symbols[:m.n_symbols]]
+    steps = [(s.op, tuple(s.args[:s.n_args])) for s in m.steps[:m.n_steps]]
+    links = [(lk.producer, lk.consumer, lk.precondition,
+              tuple((lk.param[i], lk.lo[i], lk.hi[i]) for i in range(lk.n_ranges)))
+             for lk in m.links[:m.n_links]]
+    return b, instantiate(b, symbols, steps, links, measured)
+
+
+def chain_message(chain, seq, epoch, mode):
+    """An srmsg.chain_t of an instantiated chain (what the runtime executes)."""
+    from .paths import import_lcm_types
+    sr = import_lcm_types()
+    c = sr.chain_t()
+    c.seq, c.epoch, c.mode, c.n_actions = seq, epoch, mode, len(chain)
+    for k, (atype, params) in enumerate(chain):
+        a = sr.action_t()
+        a.type, a.n_params = atype, len(params)
+        for i, p in enumerate(params):
+            a.param_id[i] = p.id
+            a.is_free[i] = bool(p.free)
+            if p.free:
+                a.value[i], a.lo[i], a.hi[i] = 0.0, p.lo, p.hi
+            else:
+                a.value[i] = a.lo[i] = a.hi[i] = p.value
+        c.actions[k] = a
+    return c

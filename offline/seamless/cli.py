@@ -18,7 +18,7 @@ def _cmd_episode(args):
     log = Path(args.log) if args.log else None
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)
-    with Session() as session:
+    with Session(runtime_args=episode.runtime_args(sc)) as session:
         result = episode.run(session, sc, mode=args.mode, log_path=log)
     if args.json:
         print(json.dumps(result, indent=2))
@@ -139,6 +139,61 @@ def _cmd_experiment(args):
     return 0
 
 
+def _cmd_plan(args):
+    from . import anchoring, bindings, pddl, plan_node, planner, scenario
+    try:
+        if args.scenario:
+            sc = scenario.load(args.scenario)
+            belief = anchoring.Belief.from_scenario(sc)
+            _, symbols = anchoring.load_world(args.world or anchoring.world_path(args.problem))
+            symbols["goalpose"] = (sc.goal.x, sc.goal.y, sc.goal.phi, 0.0)
+        else:
+            belief, symbols = anchoring.load_world(args.world
+                                                   or anchoring.world_path(args.problem))
+        res = plan_node.make_plan(args.domain, args.problem, belief, symbols,
+                                  timeout=args.timeout)
+    except planner.UnsolvableError as exc:
+        print(f"seamless: {exc}", file=sys.stderr)
+        return 3
+    except (pddl.PddlError, anchoring.AnchoringError, bindings.BindingError,
+            planner.PlannerError) as exc:
+        print(f"seamless: {exc}", file=sys.stderr)
+        return 2
+    out = plan_node.to_json(res)
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print("\n".join(out["plan"]))
+        for lk in out["causal_links"]:
+            print(f"  {lk['producer']} --{lk['condition']}--> {lk['consumer']}   "
+                  f"{lk['consumer_precondition']}")
+        for f in out["free_parameters"]:
+            print(f"  free id {f['id']}: [{f['range'][0]:g}, {f['range'][1]:g}]")
+        if "executable_chain_error" in out:
+            e = out["executable_chain_error"]
+            print(f"  not executable here: {e['status']}: {e['message']}")
+    return 0
+
+
+def _cmd_bindings(args):
+    from . import bindings
+    try:
+        names, stale = bindings.write(check=args.check)
+    except bindings.BindingError as exc:
+        print(f"seamless: {exc}", file=sys.stderr)
+        return 2
+    if args.check:
+        if stale:
+            print("seamless: runtime/bindings/ is not what offline/domains/*/bindings.json "
+                  f"generate: {', '.join(stale)} (run seamless bindings)", file=sys.stderr)
+            return 1
+        print(f"check-bindings: ok, runtime/bindings/ ({len(names)} files) is what the "
+              "binding tables generate")
+        return 0
+    print(f"wrote runtime/bindings/: {', '.join(names)}")
+    return 0
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="seamless", description=(
         "seamless: subgoal refinement for robot action chains. Every verb that talks LCM "
@@ -192,6 +247,24 @@ def _parser():
     m = verbs.add_parser("models", help="the shipped models' figures, beside the paper's")
     m.add_argument("--json", action="store_true")
     m.set_defaults(func=_cmd_models)
+
+    pl = verbs.add_parser("plan", help="plan a PDDL problem: the abstract plan, its causal "
+                          "links, and the executable chain with its free ranges")
+    pl.add_argument("domain", help="DOMAIN.pddl (its bindings.json sits next to it)")
+    pl.add_argument("problem", help="PROBLEM.pddl")
+    pl.add_argument("--world", help="symbol coordinates and belief state (default: "
+                    "PROBLEM.world.json next to the problem)")
+    pl.add_argument("--scenario", help="take the belief state (robot, ball) and the goal "
+                    "pose from this scenario file")
+    pl.add_argument("--timeout", type=float, default=10.0, help="planner time limit [s]")
+    pl.add_argument("--json", action="store_true", help="print the result as JSON")
+    pl.set_defaults(func=_cmd_plan)
+
+    bi = verbs.add_parser("bindings", help="generate runtime/bindings/ from the binding "
+                          "tables offline/domains/*/bindings.json")
+    bi.add_argument("--check", action="store_true", help="only check that the committed C "
+                    "is what the tables generate")
+    bi.set_defaults(func=_cmd_bindings)
 
     x = verbs.add_parser("experiment", help="Table II: greedy against refined (and default) "
                          "on random scenarios, an oracle, Figures 1 and 3")

@@ -17,12 +17,50 @@ BALL_GOAL_TOLERANCE = 0.30   # [m]
 
 
 def run(session, scenario, mode="default", log_path=None):
-    """Execute `scenario` in `session` and return the episode's JSON object."""
+    """Execute `scenario` in `session` and return the episode's JSON object. A scenario that
+    names a PDDL problem runs the planning path (the session's runtime must run with
+    --await-plan: `runtime_args(scenario)`)."""
+    if scenario.plan is not None:
+        return run_planned(session, scenario, mode, log_path)
     sr = session.sr
     chain = soccer.chain(scenario, seq=0, epoch=0, mode=MODES[mode])
     trace = session.run(chain, reset_message(sr, scenario), max_ticks(scenario),
                         log_path=log_path)
     return summarise(scenario, mode, chain, trace, log_path)
+
+
+def runtime_args(scenario):
+    """The sr_runtime options an episode of `scenario` needs."""
+    return ["--await-plan"] if scenario.plan is not None else []
+
+
+def run_planned(session, scenario, mode, log_path=None):
+    """The planning path: the runtime asks, the planner node anchors its belief state and
+    plans, the runtime instantiates the plan through its binding table and executes."""
+    from . import bindings
+    g = scenario.goal
+    session.start_plan_node(scenario.plan, (g.x, g.y, g.phi), MODES[mode])
+    trace = session.run_plan(reset_message(session.sr, scenario), max_ticks(scenario),
+                             log_path=log_path)
+    if trace.plan is None:
+        raise RuntimeError(f"{scenario.source}: no plan arrived (the planner node's log: "
+                           f"{session.log_dir / 'plan_node.stderr'})")
+    st = trace.plan_requests[0].state
+    b, inst = bindings.instantiate_message(trace.plan, (st.robot_x, st.robot_y,
+                                                        st.robot_phi, st.robot_v))
+    chain = bindings.chain_message(inst, trace.plan.seq, trace.plan.epoch, MODES[mode])
+    out = summarise(scenario, mode, chain, trace, log_path)
+    names = {i: b.operators[s.op].name for i, s in enumerate(trace.plan.steps[:trace.plan.n_steps])}
+    out["plan"] = {
+        "domain": scenario.plan.domain, "problem": scenario.plan.problem,
+        "seq": trace.plan.seq,
+        "steps": [names[i] for i in range(trace.plan.n_steps)],
+        "requests": len(trace.plan_requests),
+        "request_to_plan": trace.plan_wall - trace.plan_request_wall,
+        "request_to_first_command": None if trace.first_cmd_wall is None else
+        trace.first_cmd_wall - trace.plan_request_wall,
+    }
+    return out
 
 
 def _refinement_json(rep, mode):

@@ -38,6 +38,24 @@ class Profile:
 
 
 @dataclass(frozen=True)
+class PlanTask:
+    """The scenario's task as a PDDL problem: the episode then runs the planning path
+    (anchoring, the planner node, SR_PLAN) instead of a fixed chain."""
+    domain: str            # a directory of offline/domains/
+    problem: str           # a problem file there, without .pddl
+
+    @property
+    def domain_path(self):
+        from .planner import DOMAINS
+        return DOMAINS / self.domain / "domain.pddl"
+
+    @property
+    def problem_path(self):
+        from .planner import DOMAINS
+        return DOMAINS / self.domain / f"{self.problem}.pddl"
+
+
+@dataclass(frozen=True)
 class Scenario:
     name: str
     domain: str
@@ -48,6 +66,7 @@ class Scenario:
     max_time: float = 60.0
     profile: Profile = field(default_factory=Profile)
     source: str = "<memory>"
+    plan: PlanTask = None
 
     def to_json(self):
         return {
@@ -61,6 +80,8 @@ class Scenario:
                         "actuation_delay": self.profile.actuation_delay,
                         "wheel_slip": self.profile.wheel_slip,
                         "ball_rolling_friction": self.profile.ball_rolling_friction},
+            **({"plan": {"domain": self.plan.domain, "problem": self.plan.problem}}
+               if self.plan else {}),
         }
 
     def write(self, path):
@@ -159,9 +180,18 @@ def parse(obj, source="<memory>"):
         ball_rolling_friction=p.number("ball_rolling_friction", 0.0, 1.0, default=0.0,
                                        required=False))
     p.no_unknown({"sensor_noise", "actuation_delay", "wheel_slip", "ball_rolling_friction"})
+    task = None
+    if "plan" in obj:
+        t = r.child("plan")
+        from .planner import DOMAINS
+        choices = sorted(d.name for d in DOMAINS.iterdir() if (d / "bindings.json").exists())
+        task = PlanTask(t.string("domain", choices=choices), t.string("problem"))
+        if not task.problem_path.exists():
+            t.fail("problem", f"no {task.problem}.pddl in offline/domains/{task.domain}/")
+        t.no_unknown({"domain", "problem"})
     r.no_unknown({"format", "domain", "name", "seed", "robot", "ball", "goal", "max_time",
-                  "profile"})
-    return Scenario(name, domain, seed, robot, ball, goal, max_time, profile, source)
+                  "profile", "plan"})
+    return Scenario(name, domain, seed, robot, ball, goal, max_time, profile, source, task)
 
 
 def load(path):

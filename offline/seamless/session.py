@@ -57,6 +57,13 @@ class EpisodeTrace:
     wall_time: float = 0.0
     timed_out: bool = False
     state_type: object = None
+    # The planning path (run_plan): the plan answered, the runtime's requests, and the wall
+    # times [s, monotonic] of the first request, the plan, and the first motor command.
+    plan: object = None
+    plan_requests: list = field(default_factory=list)
+    plan_request_wall: float = None
+    plan_wall: float = None
+    first_cmd_wall: float = None
 
     @property
     def states(self):
@@ -80,7 +87,7 @@ def state_epoch(data):
 
 class Session:
     def __init__(self, suffix="", url=None, log_dir=None, record_states=True,
-                 spawn=True, state_url=None, cmd_url=None, cpus=None):
+                 spawn=True, state_url=None, cmd_url=None, cpus=None, runtime_args=()):
         """record_states: keep every state of an episode (trajectories, the final ball);
         babbling needs only the events and leaves the states to the two processes.
         spawn=False: drive a runtime and a plant that are already running (a robot on its
@@ -89,7 +96,8 @@ class Session:
         url at all, lcm_urls() (three ports); with a url only, one bus for everything.
         cpus: CPUs to pin the simulator and the runtime to (None: wherever the kernel likes).
         One CPU per pair keeps their lock-step ping-pong on one core: waking a process on
-        the other core costs an inter-processor interrupt, dear in a virtual machine."""
+        the other core costs an inter-processor interrupt, dear in a virtual machine.
+        runtime_args: more options of sr_runtime (e.g. --await-plan for the planning path)."""
         if spawn and not netns.inside():
             raise SessionError("a Session opens LCM multicast sockets: run it inside a "
                                "private network namespace (seamless.netns)")
@@ -114,8 +122,10 @@ class Session:
         self._rt_status = None
         self._sim_status = None
         self._log = None
+        self._runtime_args = list(runtime_args)
         handlers = [("SR_EXEC", self._on_exec), ("SR_REFINE", self._on_refine),
-                    ("SR_RT_STATUS", self._on_rt_status), ("SR_SIM_STATUS", self._on_sim_status)]
+                    ("SR_RT_STATUS", self._on_rt_status), ("SR_SIM_STATUS", self._on_sim_status),
+                    ("SR_PLAN", self._on_plan), ("SR_PLAN_REQUEST", self._on_plan_request)]
         for name, handler in handlers:
             self.lc.subscribe(self.channel(name), handler)
         if record_states:
@@ -143,6 +153,8 @@ class Session:
     def _start(self, name, exe):
         out = open(self.log_dir / f"{name}.stderr", "wb")
         args = [str(exe), "--lcm", self.url, "--quiet"]
+        if name == "runtime":
+            args += self._runtime_args
         if self.state_url != self.url:
             args += ["--lcm-state", self.state_url]
         if self.cmd_url != self.url:
@@ -232,6 +244,25 @@ class Session:
     def _on_sim_status(self, channel, data):
         self._sim_status = self.sr.sim_status_t.decode(data)
 
+    def _on_plan(self, channel, data):
+        t = self._trace
+        if t is not None and t.plan is None:
+            m = self.sr.plan_t.decode(data)
+            if m.epoch == t.epoch:
+                t.plan, t.chain_seq = m, m.seq
+                t.plan_wall = time.monotonic()
+                self._record("SR_PLAN", data)
+
+    def _on_plan_request(self, channel, data):
+        t = self._trace
+        if t is not None:
+            m = self.sr.plan_request_t.decode(data)
+            if m.epoch == t.epoch:
+                t.plan_requests.append(m)
+                if t.plan_request_wall is None:
+                    t.plan_request_wall = time.monotonic()
+                self._record("SR_PLAN_REQUEST", data)
+
     def _on_state(self, channel, data):
         t = self._trace
         if t is not None and state_epoch(data) == t.epoch:
@@ -295,6 +326,99 @@ class Session:
             self._publish("SR_SIM_CTRL", pause)
         finally:
             self._trace = None
+            if self._log is not None:
+                self._log.close()
+                self._log = None
+        trace.wall_time = time.monotonic() - t0
+        return trace
+
+    def start_plan_node(self, task, goal, mode):
+        """Starts the planner node for a scenario's PlanTask (offline/seamless/plan_node.py),
+        the goal pose (x, y, phi) given to its anchoring, chain_t.MODE_* `mode`. It runs
+        until the session closes; the runtime must run with --await-plan."""
+        import sys
+        if "plan_node" in self._procs:
+            proc, out = self._procs.pop("plan_node")
+            proc.terminate()
+            proc.wait()
+            out.close()
+        out = open(self.log_dir / "plan_node.stderr", "wb")
+        args = [sys.executable, "-m", "seamless.plan_node", str(task.domain_path),
+                str(task.problem_path), "--goal", ",".join(f"{v!r}" for v in goal),
+                "--mode", str(mode), "--lcm", self.url]
+        if self.suffix:
+            args += ["--suffix", self.suffix]
+        self._procs["plan_node"] = (subprocess.Popen(args, stdout=out, stderr=out), out)
+
+    def run_plan(self, reset, max_ticks, n_steps_hint=None, log_path=None,
+                 wall_timeout=None, seq=None):
+        """Run one episode on the planning path: reset, and the runtime (--await-plan) asks
+        the planner node for a plan, instantiates, refines and executes it. Ends when the
+        first plan's chain ends (or the simulator pauses at max_ticks). The trace holds the
+        plan, the runtime's requests and the wall times of request, plan and first motor
+        command (first_cmd_wall, seen on SR_CMD)."""
+        sr = self.sr
+        self._seq = self._seq + 1 if seq is None else seq
+        epoch = reset.seq = self._seq
+        reset.op, reset.lockstep, reset.max_ticks = sr.sim_ctrl_t.OP_RESET, True, max_ticks
+        trace = EpisodeTrace(chain_seq=None, epoch=epoch, state_type=sr.state_t)
+        self._log = lcm.EventLog(str(log_path), "w", overwrite=True) if log_path else None
+        # The first motor command goes to the simulator on its own URL: listen there only
+        # until it has come (the lock-step flood after it is not for this process).
+        cmd_lc = lcm.LCM(self.cmd_url)
+
+        def on_cmd(channel, data):
+            m = sr.cmd_t.decode(data)
+            if trace.first_cmd_wall is None and m.epoch == epoch and \
+                    not m.flags & sr.cmd_t.FLAG_STOP:
+                trace.first_cmd_wall = time.monotonic()
+        cmd_lc.subscribe(self.channel("SR_CMD"), on_cmd)
+        t0 = time.monotonic()
+        self._trace = trace
+        try:
+            self._send_until(lambda: trace.plan_request_wall is not None, "SR_SIM_CTRL", reset,
+                             "the runtime's plan request after the reset (is it running "
+                             "with --await-plan?)")
+            ended = (sr.runtime_status_t.STATE_DONE, sr.runtime_status_t.STATE_FAILED)
+            wall_timeout = wall_timeout or 30.0 + max_ticks * CONTROL_PERIOD
+            deadline = time.monotonic() + wall_timeout
+
+            def expected():
+                n = trace.plan.n_steps if trace.plan is not None else 0
+                st = self._rt_status
+                if st.state == sr.runtime_status_t.STATE_DONE:
+                    return n
+                return min(n, st.action_index + 1)
+
+            def finished():
+                st = self._rt_status
+                if trace.plan is not None and st is not None and st.chain_seq == trace.chain_seq \
+                        and st.state in ended and len(trace.events) >= expected():
+                    return True
+                sim = self._sim_status
+                return sim is not None and sim.epoch == epoch and sim.paused
+
+            while not finished():
+                if time.monotonic() > deadline:
+                    trace.timed_out = True
+                    break
+                self._check_alive()
+                if trace.first_cmd_wall is None and trace.plan is not None:
+                    cmd_lc.handle_timeout(5)
+                self._handle(5 if trace.first_cmd_wall is None else 20)
+            end = time.monotonic() + 0.05
+            while not trace.timed_out and time.monotonic() < end and trace.plan is not None \
+                    and len(trace.events) < expected():
+                self._handle(5)
+            if self.lc_state is not None:
+                self._catch_up_states(trace)
+            trace.final_status = self._rt_status
+            pause = sr.sim_ctrl_t()
+            pause.op, pause.seq = sr.sim_ctrl_t.OP_PAUSE, epoch
+            self._publish("SR_SIM_CTRL", pause)
+        finally:
+            self._trace = None
+            del cmd_lc
             if self._log is not None:
                 self._log.close()
                 self._log = None
