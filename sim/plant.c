@@ -1,17 +1,12 @@
 /* The plant loop (see plant.h and docs/simulator.md). */
-#ifndef _GNU_SOURCE
-#define _GNU_SOURCE /* ppoll */
-#endif
 #include "plant.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <poll.h>
-#include <time.h>
 
+#include "lcm_bus.h"
 #include "sim_rng.h"
 #include "srmsg_cmd_t.h"
 #include "srmsg_sim_ctrl_t.h"
@@ -61,14 +56,6 @@ struct sim_plant {
     double next_status_wall;
     sim_plant_counters counters;
 };
-
-static double monotonic_now(void *ctx)
-{
-    (void)ctx;
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static double now(const sim_plant *p)
 {
@@ -357,12 +344,6 @@ static void on_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 
 /* ---- lifecycle --------------------------------------------------------------------------- */
 
-/* An override that is absent or names the same URL shares the instance (one socket). */
-static int same_url(const char *base, const char *over)
-{
-    return over == NULL || (base != NULL && strcmp(base, over) == 0);
-}
-
 sim_plant *sim_plant_create(const sim_plant_config *cfg)
 {
     const char *suffix = cfg && cfg->suffix ? cfg->suffix : "";
@@ -374,26 +355,15 @@ sim_plant *sim_plant_create(const sim_plant_config *cfg)
     if (cfg)
         p->cfg = *cfg;
     if (!p->cfg.clock)
-        p->cfg.clock = monotonic_now;
+        p->cfg.clock = sim_monotonic_now;
     snprintf(p->ch_ctrl, sizeof p->ch_ctrl, "SR_SIM_CTRL%s", suffix);
     snprintf(p->ch_cmd, sizeof p->ch_cmd, "SR_CMD%s", suffix);
     snprintf(p->ch_state, sizeof p->ch_state, "SR_STATE%s", suffix);
     snprintf(p->ch_status, sizeof p->ch_status, "SR_SIM_STATUS%s", suffix);
     p->world = sim_soccer_create(NULL);
-    p->lcm = lcm_create(p->cfg.lcm_url);
-    if (!p->world || !p->lcm) {
-        sim_plant_destroy(p);
-        return NULL;
-    }
-    p->lcm_state = same_url(p->cfg.lcm_url, p->cfg.lcm_state_url)
-                       ? p->lcm : lcm_create(p->cfg.lcm_state_url);
-    p->lcm_cmd = same_url(p->cfg.lcm_url, p->cfg.lcm_cmd_url)
-                     ? p->lcm
-                     : same_url(p->cfg.lcm_state_url, p->cfg.lcm_cmd_url) &&
-                               p->cfg.lcm_state_url
-                           ? p->lcm_state
-                           : lcm_create(p->cfg.lcm_cmd_url);
-    if (!p->lcm_state || !p->lcm_cmd) {
+    if (!p->world || sim_lcm_bus_open(p->cfg.lcm_url, p->cfg.lcm_state_url,
+                                      p->cfg.lcm_cmd_url, &p->lcm, &p->lcm_state,
+                                      &p->lcm_cmd) != 0) {
         sim_plant_destroy(p);
         return NULL;
     }
@@ -413,12 +383,7 @@ void sim_plant_destroy(sim_plant *p)
 {
     if (!p)
         return;
-    if (p->lcm_cmd && p->lcm_cmd != p->lcm && p->lcm_cmd != p->lcm_state)
-        lcm_destroy(p->lcm_cmd);
-    if (p->lcm_state && p->lcm_state != p->lcm)
-        lcm_destroy(p->lcm_state);
-    if (p->lcm)
-        lcm_destroy(p->lcm);
+    sim_lcm_bus_close(p->lcm, p->lcm_state, p->lcm_cmd);
     sim_soccer_destroy(p->world);
     free(p);
 }
@@ -450,34 +415,9 @@ int sim_plant_spin(sim_plant *p, double timeout_s)
         double due = p->tick_base_wall + (double)(s.tick + 1) * SIM_SOCCER_CONTROL_PERIOD;
         wait = fmin(wait, due - t);
     }
-    if (wait < 0.0)
-        wait = 0.0;
-
-    /* Listen on the control instance and, when it is another one, the command instance
-       (never on a publish-only state instance: its fd would open a receive socket). When
-       both are ready, the control message first (a reset before the commands of its
-       epoch). */
-    lcm_t *in[2] = {p->lcm, p->lcm_cmd};
-    const int n_in = p->lcm_cmd == p->lcm ? 1 : 2;
-    struct pollfd pfd[2];
-    for (int i = 0; i < n_in; i++) {
-        pfd[i].fd = lcm_get_fileno(in[i]);
-        pfd[i].events = POLLIN;
-        pfd[i].revents = 0;
-    }
-    struct timespec ts;
-    ts.tv_sec = (time_t)wait;
-    ts.tv_nsec = (long)((wait - (double)ts.tv_sec) * 1e9);
-    int ready = ppoll(pfd, (nfds_t)n_in, &ts, NULL);
-    if (ready < 0 && errno != EINTR)
+    /* the control instance and, when it is another one, the command instance */
+    if (sim_lcm_bus_wait(p->lcm, p->lcm_cmd, wait) != 0)
         return -1;
-    for (int i = 0; ready > 0 && i < n_in; i++) {
-        if (pfd[i].revents & POLLNVAL)
-            return -1;
-        /* like select(): an error condition counts as readable, lcm_handle reports it */
-        if ((pfd[i].revents & (POLLIN | POLLERR | POLLHUP)) && lcm_handle(in[i]) != 0)
-            return -1;
-    }
 
     run_realtime_ticks(p);
     t = now(p);
