@@ -80,17 +80,18 @@ include test/test.mk
 include test/refine/refine.mk
 include runtime/cross/cross.mk
 include runtime/shim/shim.mk
+include test/fuzz/fuzz.mk
 
 .PHONY: all
-all: lcm runtime sim
+all: lcm runtime sim shim
 
 # ---- the two commands of the README -------------------------------------------------------
 .PHONY: demo test
 demo: all
 	@$(VENV)/bin/seamless demo
 
-test: all test-runtime test-refine test-sim test-models check-models check-bindings test-shim \
-      test-python
+test: all test-runtime test-fuzz test-refine test-sim test-models check-models check-bindings \
+      test-shim test-python
 
 # Action models: babble the shipped actions in the simulator, train, generate the C into
 # runtime/models/ (logs and babbling summaries in runtime/models/data/). Commit the result.

@@ -2,15 +2,21 @@
 #   make runtime        build/runtime/libsr_core.a    the core, no LCM, no heap
 #                       build/runtime/libsr_runtime.so the core for Python ctypes
 #                       build/bin/sr_runtime           bridge + main, liblcm linked dynamically
-#   make test-runtime   cmocka tests, the no-heap check on the core, the tests under valgrind
+#   make test-runtime   cmocka tests, the no-heap check on the core, the tests under valgrind,
+#                       the plan, arm executor and bridge tests built whole with ASan + UBSan
 
 RT_BUILD      := $(BUILD)/runtime
-RT_MODULES    := status config clock log chain actions exec features model refine
+RT_MODULES    := status config clock log chain actions exec features model refine plan reach \
+                 arm_exec
 # The generated action models (runtime/models/, `make models`) are part of the core.
 RT_MODEL_SRCS := $(sort $(wildcard runtime/models/*.c))
+# So are the generated binding tables of the plan module (runtime/bindings/, `seamless
+# bindings`): sr_plan_n_domains / sr_plan_domain and one table per domain.
+RT_BINDING_SRCS := $(sort $(wildcard runtime/bindings/*.c))
 RT_CORE_SRCS  := $(sort $(foreach m,$(RT_MODULES),$(wildcard runtime/src/$(m)/*.c)))
 RT_CORE_OBJS  := $(patsubst runtime/src/%.c,$(RT_BUILD)/obj/%.o,$(RT_CORE_SRCS)) \
-                 $(patsubst runtime/models/%.c,$(RT_BUILD)/obj/models/%.o,$(RT_MODEL_SRCS))
+                 $(patsubst runtime/models/%.c,$(RT_BUILD)/obj/models/%.o,$(RT_MODEL_SRCS)) \
+                 $(patsubst runtime/bindings/%.c,$(RT_BUILD)/obj/bindings/%.o,$(RT_BINDING_SRCS))
 RT_CORE_LIB   := $(RT_BUILD)/libsr_core.a
 RT_SHARED     := $(RT_BUILD)/libsr_runtime.so
 RT_BIN        := $(BUILD)/bin/sr_runtime
@@ -28,6 +34,10 @@ $(RT_BUILD)/obj/%.o: runtime/src/%.c
 	$(CC) $(CFLAGS_CORE) $(RT_INC) -MMD -MP -c $< -o $@
 
 $(RT_BUILD)/obj/models/%.o: runtime/models/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_CORE) $(RT_INC) -MMD -MP -c $< -o $@
+
+$(RT_BUILD)/obj/bindings/%.o: runtime/bindings/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_CORE) $(RT_INC) -MMD -MP -c $< -o $@
 
@@ -53,7 +63,7 @@ $(RT_BIN): $(RT_MAIN_OBJ) $(RT_BRIDGE_OBJ) $(RT_CORE_LIB) $(LCM_LIB)
 
 # ---- tests ----------------------------------------------------------------------------
 RT_TEST_DIR   := test/unit
-RT_TESTS      := status config chain actions exec exec_refine bridge
+RT_TESTS      := status config chain actions exec exec_refine plan reach arm_exec bridge
 RT_TEST_BINS  := $(foreach t,$(RT_TESTS),$(RT_BUILD)/test/test_$(t))
 RT_TEST_CFLAGS := $(CFLAGS_BASE) $(RT_INC) -I$(RT_TEST_DIR) -MMD -MP
 RT_PLANT_OBJ  := $(RT_BUILD)/test/plant.o
@@ -72,7 +82,41 @@ $(RT_BUILD)/test/test_bridge: $(RT_BUILD)/test/test_bridge.o $(RT_PLANT_OBJ) $(R
 	$(CC) -o $@ $< $(RT_PLANT_OBJ) $(RT_BRIDGE_OBJ) $(RT_CORE_LIB) $(LCM_LIB) $(LCM_LIBS) \
 	    $(CMOCKA_LIBS) -lm
 
+# test_plan adds test-only domains to the compiled ones: the core's calls of
+# sr_plan_n_domains / sr_plan_domain go to the test's wrappers, which ask the real ones
+# (__real_*) first.
+RT_PLAN_WRAP  := -Wl,--wrap=sr_plan_n_domains,--wrap=sr_plan_domain
+$(RT_BUILD)/test/test_plan: $(RT_BUILD)/test/test_plan.o $(RT_PLANT_OBJ) $(RT_CORE_LIB)
+	$(CC) -o $@ $< $(RT_PLANT_OBJ) $(RT_CORE_LIB) $(RT_PLAN_WRAP) $(CMOCKA_LIBS) -lm
+
 -include $(wildcard $(RT_BUILD)/test/*.d)
+
+# The plan, arm executor and bridge tests built whole with ASan + UBSan (the core from its
+# sources, the generated LCM code from build/lcm); any report is fatal.
+RT_SAN_TESTS  := plan arm_exec bridge
+RT_SAN_BINS   := $(foreach t,$(RT_SAN_TESTS),$(RT_BUILD)/san/test_$(t))
+RT_SAN_FLAGS  := $(CFLAGS_BASE) -O1 -fsanitize=address,undefined -fno-sanitize-recover=all \
+                 -fno-omit-frame-pointer $(RT_INC) -I$(RT_TEST_DIR)
+RT_SAN_SRCS   := $(RT_CORE_SRCS) $(RT_MODEL_SRCS) $(RT_BINDING_SRCS)
+RT_SAN_HDRS   := $(wildcard runtime/include/sr/*.h runtime/src/*/*.h runtime/models/*.h \
+                   runtime/bindings/*.h $(RT_TEST_DIR)/*.h)
+
+# Any other test: its source, the test plant and the core.
+$(RT_BUILD)/san/test_%: $(RT_TEST_DIR)/test_%.c $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) $(RT_SAN_HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(RT_SAN_FLAGS) -o $@ $< $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) $(CMOCKA_LIBS) -lm
+
+$(RT_BUILD)/san/test_plan: $(RT_TEST_DIR)/test_plan.c $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) \
+                           $(RT_SAN_HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(RT_SAN_FLAGS) -o $@ $< $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) $(RT_PLAN_WRAP) \
+	    $(CMOCKA_LIBS) -lm
+
+$(RT_BUILD)/san/test_bridge: $(RT_TEST_DIR)/test_bridge.c $(RT_TEST_DIR)/plant.c \
+                             runtime/src/bridge/bridge.c $(RT_SAN_SRCS) $(RT_SAN_HDRS) $(LCM_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(RT_SAN_FLAGS) $(RT_LCM_INC) -o $@ $< $(RT_TEST_DIR)/plant.c \
+	    runtime/src/bridge/bridge.c $(RT_SAN_SRCS) $(LCM_LIB) $(LCM_LIBS) $(CMOCKA_LIBS) -lm
 
 # The core must not reach the heap, print, or end the process (STYLE.md): no object may
 # reference these symbols (operator new under its mangled names).
@@ -82,8 +126,10 @@ check-runtime-heap: $(RT_CORE_OBJS)
 	if [ -n "$$bad" ]; then echo "check-runtime-heap: FAIL, the core references:" $$bad; exit 1; fi; \
 	echo "check-runtime-heap: ok, no heap/stdio/exit symbols in $(words $(RT_CORE_OBJS)) core objects"
 
-test-runtime: runtime $(RT_TEST_BINS) check-runtime-heap
+test-runtime: runtime $(RT_TEST_BINS) $(RT_SAN_BINS) check-runtime-heap
 	@set -e; for t in $(RT_TEST_BINS); do echo "== $$t"; $$t; done
+	@set -e; for t in $(RT_SAN_BINS); do $$t > /dev/null; done; \
+	echo "asan+ubsan: ok, $(words $(RT_SAN_BINS)) test programs clean"
 	@set -e; for t in $(RT_TEST_BINS); do echo "== valgrind $$t"; \
 	    SR_TEST_CASES=16 valgrind -q --error-exitcode=1 --leak-check=full \
 	        --errors-for-leak-kinds=definite $$t > /dev/null; done; \

@@ -5,6 +5,7 @@
 - Lock-step episodes over LCM: simulated time per wall time (the real-time factor of the whole
   loop: simulator, runtime and two LCM hops per tick), and wall time per episode.
 - The runtime core's code and static data (`size` on build/runtime/libsr_core.a).
+- The planning path: plan request -> first motor command, against the planner alone.
 
 Runs in a private network namespace. Writes build/bench/foundation.json.
 """
@@ -126,6 +127,35 @@ def episodes(files):
     return out
 
 
+PLAN_EPISODES = 5
+
+
+def plan_latency(n=PLAN_EPISODES):
+    """Plan request -> first motor command on the planning path (runtime --await-plan, the
+    planner node, Fast Downward), against Fast Downward alone on the same anchored problem
+    in this run (the baseline: what the rest of the path adds to the planner)."""
+    from . import anchoring, plan_node
+    f = SCENARIOS / "plan" / "soccer_dribble.json"
+    sc = scenario.load(f)
+    lat, to_plan = [], []
+    with Session(runtime_args=episode.runtime_args(sc)) as session:
+        for _ in range(n):
+            r = episode.run(session, sc, mode="refined")
+            if r["plan"]["request_to_first_command"] is not None:
+                lat.append(r["plan"]["request_to_first_command"])
+                to_plan.append(r["plan"]["request_to_plan"])
+    belief = anchoring.Belief.from_scenario(sc)
+    _, symbols = anchoring.load_world(anchoring.world_path(sc.plan.problem_path))
+    symbols["goalpose"] = (sc.goal.x, sc.goal.y, sc.goal.phi, 0.0)
+    alone = []
+    for _ in range(n):
+        res = plan_node.make_plan(sc.plan.domain_path, sc.plan.problem_path, belief, symbols)
+        alone.append(res.planning_time)
+    return {"n": len(lat), "request_to_first_command_s": statistics.median(lat) if lat else None,
+            "request_to_plan_s": statistics.median(to_plan) if to_plan else None,
+            "planner_alone_s": statistics.median(alone), "samples": lat}
+
+
 def core_size():
     lib = BUILD / "runtime" / "libsr_core.a"
     text = subprocess.run(["size", "--totals", str(lib)], capture_output=True, text=True,
@@ -148,6 +178,7 @@ def main():
                               "p99": _percentile(echo, 0.99)},
         "episodes": eps,
         "core_size_bytes": core_size(),
+        "plan_latency": plan_latency(),
     }
     rtm, em = res["round_trip_runtime_s"]["median"], res["round_trip_echo_s"]["median"]
     print("LCM round trip per control tick (Python plant <-> process, udpm, private netns)")
@@ -167,6 +198,16 @@ def main():
     res["episodes_realtime_factor"] = tot_sim / tot_wall
     print(f"  all: x{tot_sim / tot_wall:.1f} real time; mean wall per episode "
           f"{tot_wall / len(eps):.3f} s")
+    pl = res["plan_latency"]
+    print("\nPlanning path, soccer (scenarios/plan/soccer_dribble.json, refined), median of "
+          f"{pl['n']}")
+    if pl["request_to_first_command_s"] is not None:
+        print(f"  plan request -> first motor command {pl['request_to_first_command_s'] * 1e3:7.1f}"
+              f" ms (request -> plan received {pl['request_to_plan_s'] * 1e3:.1f} ms)")
+    print(f"  anchoring + Fast Downward + links alone {pl['planner_alone_s'] * 1e3:7.1f} ms"
+          "  (baseline)")
+    if pl["request_to_first_command_s"] is not None:
+        print(f"  ratio end-to-end/planner: {pl['request_to_first_command_s'] / pl['planner_alone_s']:.2f}")
     cs = res["core_size_bytes"]
     print(f"\nRuntime core (libsr_core.a): code {cs['text']} B, data {cs['data']} B, "
           f"bss {cs['bss']} B")

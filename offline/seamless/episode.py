@@ -14,6 +14,7 @@ from .session import max_ticks, reset_message
 MODES = {"default": 0, "greedy": 1, "refined": 2}
 # Success is judged by the plant, not by the runtime: the ball must end near the goal.
 BALL_GOAL_TOLERANCE = 0.30   # [m]
+ROBOT_GOAL_TOLERANCE = 0.30  # [m], a plan without a ball: the robot's centre at the end
 
 
 def run(session, scenario, mode="default", log_path=None):
@@ -50,6 +51,18 @@ def run_planned(session, scenario, mode, log_path=None):
                                                         st.robot_phi, st.robot_v))
     chain = bindings.chain_message(inst, trace.plan.seq, trace.plan.epoch, MODES[mode])
     out = summarise(scenario, mode, chain, trace, log_path)
+    if scenario.plan.domain != "soccer":
+        # No ball to deliver: the robot must end where the last action was to take it.
+        last = chain.actions[chain.n_actions - 1]
+        end_tick = trace.events[-1].end_tick if trace.events else None
+        final = next((s for s in trace.states if s.tick == end_tick), None)
+        err = None if final is None else math.hypot(final.robot_x - last.value[4],
+                                                    final.robot_y - last.value[5])
+        ok = len(out["actions"]) == chain.n_actions and \
+            all(a["status"] == "SR_OK" for a in out["actions"])
+        out.update(ball_goal_error=None, robot_goal_error=err,
+                   success=bool(ok and not trace.timed_out and err is not None
+                                and err <= ROBOT_GOAL_TOLERANCE))
     names = {i: b.operators[s.op].name for i, s in enumerate(trace.plan.steps[:trace.plan.n_steps])}
     out["plan"] = {
         "domain": scenario.plan.domain, "problem": scenario.plan.problem,

@@ -59,7 +59,11 @@ POSE_TO_POSE = Transform("pose_to_pose", 1, 8, _P2P_FEATURES)
 # pose the soccer controllers aim at before their straight run in (leads 0.5 m and 0.3 m).
 LEAD_POSE_50CM = Transform("lead_pose_50cm", 2, 8, _P2P_FEATURES)
 LEAD_POSE_30CM = Transform("lead_pose_30cm", 3, 8, _P2P_FEATURES)
-TRANSFORMS = {t.name: t for t in (POSE_TO_POSE, LEAD_POSE_50CM, LEAD_POSE_30CM)}
+# The arm's reach (q0, v0, q1, v1 of both joints): distances and boundary velocities along
+# the motion per joint, and the larger distance (sr/features.h).
+REACH = Transform("reach", 4, 8, ("d_pan", "d_tilt", "u0_pan", "u0_tilt", "u1_pan",
+                                  "u1_tilt", "d_max"))
+TRANSFORMS = {t.name: t for t in (POSE_TO_POSE, LEAD_POSE_50CM, LEAD_POSE_30CM, REACH)}
 
 # Soccer (lcm_types/action_t.lcm): goToPose moves the robot centre, the ball actions the
 # dribbler point. Training picks each one's transform among these by 5-fold CV on its
@@ -69,6 +73,7 @@ ACTIONS = {a.name: a for a in (
     ActionSpec("goToPose", 1, LEAD_POSE_50CM, _SOCCER_CANDIDATES),
     ActionSpec("approachBall", 2, LEAD_POSE_50CM, _SOCCER_CANDIDATES),
     ActionSpec("dribbleBall", 3, LEAD_POSE_30CM, _SOCCER_CANDIDATES),
+    ActionSpec("reach", 4, REACH, (REACH,)),
 )}
 
 

@@ -8,6 +8,7 @@ ROOT = Path(os.environ.get("SEAMLESS_ROOT", Path(__file__).resolve().parents[2])
 BUILD = ROOT / "build"
 BIN = BUILD / "bin"
 SR_SIM = BIN / "sr_sim"
+SR_SIM_ARM = BIN / "sr_sim_arm"
 SR_RUNTIME = BIN / "sr_runtime"
 LCM_PYTHON = BUILD / "lcm" / "python"
 SCENARIOS = ROOT / "scenarios"
@@ -24,6 +25,6 @@ def import_lcm_types():
 
 
 def require_binaries():
-    for exe in (SR_SIM, SR_RUNTIME):
+    for exe in (SR_SIM, SR_SIM_ARM, SR_RUNTIME):
         if not os.access(exe, os.X_OK):
             raise RuntimeError(f"{exe} is missing: run `make` first")

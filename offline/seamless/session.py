@@ -17,7 +17,7 @@ from pathlib import Path
 import lcm
 
 from . import netns
-from .paths import SR_RUNTIME, SR_SIM, import_lcm_types, require_binaries
+from .paths import SR_RUNTIME, SR_SIM, SR_SIM_ARM, import_lcm_types, require_binaries
 
 CONTROL_PERIOD = 0.010    # [s], docs/protocol.md
 
@@ -87,7 +87,8 @@ def state_epoch(data):
 
 class Session:
     def __init__(self, suffix="", url=None, log_dir=None, record_states=True,
-                 spawn=True, state_url=None, cmd_url=None, cpus=None, runtime_args=()):
+                 spawn=True, state_url=None, cmd_url=None, cpus=None, runtime_args=(),
+                 domain="soccer"):
         """record_states: keep every state of an episode (trajectories, the final ball);
         babbling needs only the events and leaves the states to the two processes.
         spawn=False: drive a runtime and a plant that are already running (a robot on its
@@ -97,7 +98,9 @@ class Session:
         cpus: CPUs to pin the simulator and the runtime to (None: wherever the kernel likes).
         One CPU per pair keeps their lock-step ping-pong on one core: waking a process on
         the other core costs an inter-processor interrupt, dear in a virtual machine.
-        runtime_args: more options of sr_runtime (e.g. --await-plan for the planning path)."""
+        runtime_args: more options of sr_runtime (e.g. --await-plan for the planning path).
+        domain: "soccer" (sr_sim) or "arm" (sr_sim_arm, sr_runtime --domain arm, the _ARM
+        channels, arm_state_t and arm_ctrl_t)."""
         if spawn and not netns.inside():
             raise SessionError("a Session opens LCM multicast sockets: run it inside a "
                                "private network namespace (seamless.netns)")
@@ -105,6 +108,12 @@ class Session:
             require_binaries()
         self.sr = import_lcm_types()
         self.suffix = suffix
+        if domain not in ("soccer", "arm"):
+            raise SessionError(f"unknown domain {domain!r}")
+        self.domain = domain
+        self._channel_domain = "_ARM" if domain == "arm" else ""
+        self.state_type = self.sr.arm_state_t if domain == "arm" else self.sr.state_t
+        self.ctrl_type = self.sr.arm_ctrl_t if domain == "arm" else self.sr.sim_ctrl_t
         if url is None:
             url, d_state, d_cmd = lcm_urls()
             state_url, cmd_url = state_url or d_state, cmd_url or d_cmd
@@ -122,7 +131,8 @@ class Session:
         self._rt_status = None
         self._sim_status = None
         self._log = None
-        self._runtime_args = list(runtime_args)
+        self._runtime_args = list(runtime_args) + (["--domain", "arm"] if domain == "arm"
+                                                   else [])
         handlers = [("SR_EXEC", self._on_exec), ("SR_REFINE", self._on_refine),
                     ("SR_RT_STATUS", self._on_rt_status), ("SR_SIM_STATUS", self._on_sim_status),
                     ("SR_PLAN", self._on_plan), ("SR_PLAN_REQUEST", self._on_plan_request)]
@@ -138,7 +148,7 @@ class Session:
                 self.lc_state.subscribe(self.channel("SR_STATE"), self._on_state)
                 self._fds = [self.lc_state.fileno(), self.lc.fileno()]
         if spawn:
-            self._start("sim", SR_SIM)
+            self._start("sim", SR_SIM_ARM if domain == "arm" else SR_SIM)
             self._start("runtime", SR_RUNTIME)
             self._wait(lambda: self._rt_status is not None and self._sim_status is not None,
                        timeout=10.0, what="simulator and runtime to come up")
@@ -148,7 +158,7 @@ class Session:
 
     # ---- plumbing ---------------------------------------------------------------------------
     def channel(self, name):
-        return name + self.suffix
+        return name + self._channel_domain + self.suffix
 
     def _start(self, name, exe):
         out = open(self.log_dir / f"{name}.stderr", "wb")
@@ -279,8 +289,8 @@ class Session:
         sr = self.sr
         self._seq = self._seq + 1 if seq is None else seq
         epoch = chain.seq = chain.epoch = reset.seq = self._seq
-        reset.op, reset.lockstep, reset.max_ticks = sr.sim_ctrl_t.OP_RESET, True, max_ticks
-        trace = EpisodeTrace(chain_seq=chain.seq, epoch=epoch, state_type=sr.state_t)
+        reset.op, reset.lockstep, reset.max_ticks = self.ctrl_type.OP_RESET, True, max_ticks
+        trace = EpisodeTrace(chain_seq=chain.seq, epoch=epoch, state_type=self.state_type)
         self._log = lcm.EventLog(str(log_path), "w", overwrite=True) if log_path else None
         t0 = time.monotonic()
         try:
@@ -321,8 +331,8 @@ class Session:
             if self.lc_state is not None:
                 self._catch_up_states(trace)
             trace.final_status = self._rt_status
-            pause = sr.sim_ctrl_t()
-            pause.op, pause.seq = sr.sim_ctrl_t.OP_PAUSE, epoch
+            pause = self.ctrl_type()
+            pause.op, pause.seq = self.ctrl_type.OP_PAUSE, epoch
             self._publish("SR_SIM_CTRL", pause)
         finally:
             self._trace = None
@@ -349,6 +359,11 @@ class Session:
         if self.suffix:
             args += ["--suffix", self.suffix]
         self._procs["plan_node"] = (subprocess.Popen(args, stdout=out, stderr=out), out)
+        # Subscribed before the reset, so that the runtime's first request is heard (a
+        # later one would come 0.5 s on and count in the episode's planning latency).
+        log = self.log_dir / "plan_node.stderr"
+        self._wait(lambda: b"plan node: ready" in log.read_bytes(), timeout=20.0,
+                   what="the planner node to come up")
 
     def run_plan(self, reset, max_ticks, n_steps_hint=None, log_path=None,
                  wall_timeout=None, seq=None):
@@ -458,8 +473,8 @@ class Session:
 
     def close(self):
         sr = self.sr
-        quit_msg = sr.sim_ctrl_t()
-        quit_msg.op = sr.sim_ctrl_t.OP_QUIT
+        quit_msg = self.ctrl_type()
+        quit_msg.op = self.ctrl_type.OP_QUIT
         try:
             self._publish("SR_SIM_CTRL", quit_msg)
         except OSError:

@@ -148,6 +148,8 @@ def synthetic_models(n, seed):
     from . import synthetic
     out = []
     for spec in sorted(features.ACTIONS.values(), key=lambda a: a.type):
+        if spec.transform is features.REACH:
+            continue    # the navigation set is soccer motion, not an arm's
         s = seed * 100 + spec.type
         p, d = synthetic.navigation_dataset(n, seed=s)
         out.append(train_action(p, d, spec, source=f"SYNTHETIC navigation set "

@@ -18,7 +18,7 @@ CROSS_CFLAGS  := $(CSTD) -Os $(WARN) -Wconversion -Wmissing-prototypes $(CROSS_A
                  -ffunction-sections -fdata-sections -fstack-usage -Iruntime/include \
                  -Iruntime/models
 CROSS_SRCS    := $(sort $(foreach m,$(RT_MODULES),$(wildcard runtime/src/$(m)/*.c))) \
-                 $(RT_MODEL_SRCS)
+                 $(RT_MODEL_SRCS) $(RT_BINDING_SRCS)
 CROSS_OBJS    := $(patsubst %.c,$(CROSS_BUILD)/obj/%.o,$(CROSS_SRCS))
 CROSS_IMAGE   := $(CROSS_BUILD)/sr_image.elf
 CROSS_FLASH_MAX := 65536

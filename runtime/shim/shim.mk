@@ -4,7 +4,8 @@
 # Makefile's own settings override.
 #
 #   make shim        build/shim/libsr_arm_kin.a (C interface; link with the C++ runtime
-#                    library, e.g. with $(CXX) or -lstdc++, and with -lm)
+#                    library, e.g. with $(CXX) or -lstdc++, and with -lm), and
+#                    build/shim/libsr_arm_kin.so for Python (ctypes)
 #   make test-shim   the cmocka tests (test/shim/), the symbol check, then the tests again
 #                    under valgrind and built with ASan + UBSan
 #
@@ -48,7 +49,17 @@ $(SHIM_LIB): $(SHIM_OBJS)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
-shim: $(SHIM_LIB)
+SHIM_SHARED   := $(SHIM_BUILD)/libsr_arm_kin.so
+
+shim: $(SHIM_LIB) $(SHIM_SHARED)
+
+# For Python (ctypes: offline/seamless/letters.py maps letters into joint space with it).
+$(SHIM_BUILD)/pic/status.o: $(SHIM_STATUS)
+	@mkdir -p $(@D)
+	$(CC) $(SHIM_CFLAGS) -fPIC $(SHIM_INC) -c $< -o $@
+
+$(SHIM_SHARED): $(SHIM_OBJS) $(SHIM_BUILD)/pic/status.o
+	$(CXX) -shared -o $@ $^ -lm
 
 $(SHIM_BUILD)/test/status.o: $(SHIM_STATUS)
 	@mkdir -p $(@D)

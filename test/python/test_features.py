@@ -349,10 +349,40 @@ def test_bad_rows_refused_with_row_number():
         features.transform("pose_to_pose", np.zeros((4, 7)))
 
 
+def ref_reach(p):
+    out = []
+    d = [p[4] - p[0], p[5] - p[1]]
+    s = [-1.0 if x < 0.0 else 1.0 for x in d]
+    out = [s[0] * d[0], s[1] * d[1], s[0] * p[2], s[1] * p[3], s[0] * p[6], s[1] * p[7]]
+    return out + [out[0] if out[0] > out[1] else out[1]]
+
+
+def test_reach_rows_bit_for_bit():
+    rng = np.random.default_rng(SEED)
+    rows = rng.uniform(-2.0, 2.0, (5000, 8))
+    rows[:50, 4:6] = rows[:50, 0:2]                  # zero distances: s = +1
+    got = features.transform("reach", rows)
+    ref = np.array([ref_reach(r) for r in rows])
+    assert same_bits(got, ref), f"seed {SEED}"
+
+
+def test_reach_mirror_and_refusals():
+    row = np.array([0.1, 0.2, 0.5, -0.3, -0.2, 0.9, 0.0, 1.0])
+    mirrored = row * np.array([-1, 1, -1, 1, -1, 1, -1, 1])   # the pan moved the other way
+    assert same_bits(features.transform("reach", [row]), features.transform("reach",
+                                                                            [mirrored]))
+    assert features.transform("reach", [row])[0].tolist() == [0.30000000000000004, 0.7, -0.5,
+                                                               -0.3, -0.0, 1.0, 0.7]
+    bad = row.copy()
+    bad[6] = np.inf
+    with pytest.raises(ValueError, match="row 0"):
+        features.transform("reach", [bad])
+
+
 def test_action_names():
     assert features.ACTIONS["approachBall"].c_name == "approach_ball"
     assert features.ACTIONS["goToPose"].c_name == "go_to_pose"
-    assert [a.type for a in features.ACTIONS.values()] == [1, 2, 3]
+    assert [a.type for a in features.ACTIONS.values()] == [1, 2, 3, 4]
 
 
 # The transforms are in transform.h, their tables in features.c.

@@ -17,8 +17,9 @@ REFINE_SAN    := $(REFINE_BUILD)/san/test_refine
 # The core's sources, for the sanitizer build (runtime/runtime.mk's modules).
 REFINE_CORE_SRCS := $(sort $(foreach m,$(or $(RT_MODULES),status config clock log chain \
                         actions exec features model refine),$(wildcard runtime/src/$(m)/*.c)) \
-                        $(wildcard runtime/models/*.c))
-REFINE_CORE_HDRS := $(wildcard runtime/include/sr/*.h runtime/src/*/*.h runtime/models/*.h)
+                        $(wildcard runtime/models/*.c) $(wildcard runtime/bindings/*.c))
+REFINE_CORE_HDRS := $(wildcard runtime/include/sr/*.h runtime/src/*/*.h runtime/models/*.h \
+                        runtime/bindings/*.h)
 # Every allocation of the test program's own objects and of the core goes through a
 # counting wrapper (test_refine.c); the refiner must make none.
 REFINE_WRAP   := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free

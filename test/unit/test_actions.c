@@ -584,13 +584,23 @@ static void test_start_errors(void **state)
     assert_string_equal(sr_actions_name(SR_ACTIONS_APPROACH_BALL), "approachBall");
     assert_string_equal(sr_actions_name(0), "unknown");
     assert_int_equal(sr_actions_n_params(SR_ACTIONS_DRIBBLE_BALL), 8);
-    assert_int_equal(sr_actions_n_params(4), 0);
+    /* The arm's reach is a known type with 8 parameters, but no soccer controller. */
+    assert_int_equal(sr_actions_n_params(SR_ACTIONS_REACH), 8);
+    assert_string_equal(sr_actions_name(SR_ACTIONS_REACH), "reach");
+    assert_true(sr_actions_type_known(SR_ACTIONS_REACH));
+    assert_false(sr_actions_type_soccer(SR_ACTIONS_REACH));
+    assert_int_equal(sr_actions_n_params(5), 0);
+    assert_int_equal(sr_actions_start(&a, &cfg, SR_ACTIONS_REACH, params, &prev),
+                     SR_E_ACTION_TYPE);
+    assert_false(sr_actions_param_is_heading(SR_ACTIONS_REACH, SR_ACTIONS_P_PHIG));
+    assert_true(sr_actions_param_is_heading(SR_ACTIONS_GOTO_POSE, SR_ACTIONS_P_PHIG));
     /* Start parameters of a ball action are the dribbler point. */
     const sr_actions_state_t s = {.x = 1, .y = 2, .phi = PI / 2, .v = 0.4};
     double start[4];
     assert_int_equal(sr_actions_start_params(SR_ACTIONS_APPROACH_BALL, &s, start), SR_OK);
     assert_true(fabs(start[0] - 1.0) < 1e-12 && fabs(start[1] - (2.0 + SR_DRIBBLER_OFFSET)) < 1e-12);
     assert_true(start[2] == s.phi && start[3] == 0.4);
+    assert_int_equal(sr_actions_start_params(SR_ACTIONS_REACH, &s, start), SR_E_ACTION_TYPE);
 }
 
 int main(void)

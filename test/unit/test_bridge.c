@@ -1,6 +1,8 @@
 /* Bridge: the decoders on truncated, garbage and wrong-type buffers, and the protocol of
  * docs/protocol.md through a fake transport (no sockets): epochs, one command per state,
- * events, malformed input, stale inputs. */
+ * events, malformed input, stale inputs; plans (SR_PLAN) and await-plan mode: stop answers,
+ * plan requests and their rate limit, rejected plans, a plan before its epoch's first
+ * state, a failed chain asking for a new plan. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -10,6 +12,7 @@
 
 #include <cmocka.h>
 
+#include "../../runtime/bindings/sr_bindings.h"
 #include "../../runtime/src/bridge/lcm_msgs.h"
 #include "plant.h"
 #include "sr/bridge.h"
@@ -127,10 +130,11 @@ static void test_decode_chain(void **state)
 /* ---- the protocol through a fake transport ------------------------------------------- */
 
 typedef struct {
-    int n_cmd, n_status, n_exec;
+    int n_cmd, n_status, n_exec, n_request, n_moving, n_stop;
     srmsg_cmd_t cmd;
     srmsg_runtime_status_t status;
     srmsg_exec_event_t exec[4];
+    srmsg_plan_request_t request;
 } sink_t;
 
 static int sink_publish(void *ctx, const char *channel, const void *data, size_t len)
@@ -139,6 +143,12 @@ static int sink_publish(void *ctx, const char *channel, const void *data, size_t
     if (strcmp(channel, "SR_CMD_t1") == 0) {
         assert_int_equal(srmsg_cmd_t_decode(data, 0, (int)len, &s->cmd), (int)len);
         s->n_cmd++;
+        s->n_stop += (s->cmd.flags & SRMSG_CMD_T_FLAG_STOP) != 0;
+        s->n_moving += !(s->cmd.flags & SRMSG_CMD_T_FLAG_STOP) &&
+                       (s->cmd.v != 0.0 || s->cmd.omega != 0.0);
+        /* a stop is zero */
+        assert_true(!(s->cmd.flags & SRMSG_CMD_T_FLAG_STOP) ||
+                    (s->cmd.v == 0.0 && s->cmd.omega == 0.0));
     } else if (strcmp(channel, "SR_RT_STATUS_t1") == 0) {
         assert_int_equal(srmsg_runtime_status_t_decode(data, 0, (int)len, &s->status), (int)len);
         s->n_status++;
@@ -146,6 +156,12 @@ static int sink_publish(void *ctx, const char *channel, const void *data, size_t
         assert_true(s->n_exec < 4);
         srmsg_exec_event_t *e = &s->exec[s->n_exec++];
         assert_int_equal(srmsg_exec_event_t_decode(data, 0, (int)len, e), (int)len);
+    } else if (strcmp(channel, "SR_PLAN_REQUEST_t1") == 0) {
+        assert_int_equal(srmsg_plan_request_t_decode(data, 0, (int)len, &s->request), (int)len);
+        s->n_request++;
+    } else if (strcmp(channel, "SR_REFINE_t1") == 0) {
+        /* greedy and refined chains only; these tests run default ones */
+        fail_msg("published on %s", channel);
     } else {
         fail_msg("published on %s", channel);
     }
@@ -248,6 +264,9 @@ static void test_protocol(void **state)
     assert_int_equal(sr_bridge_handle(&bridge, "SR_STATE_t1", buf, (size_t)n, wall), SR_E_NOT_FINITE);
     assert_int_equal(bridge.n_malformed, 3);
     assert_int_equal(sink.n_cmd, cmds);
+    /* Await-plan mode off: no stop answers, no plan requests, ever. */
+    assert_int_equal(sink.n_stop, 0);
+    assert_int_equal(sink.n_request, 0);
 }
 
 static void test_stale(void **state)
@@ -306,6 +325,389 @@ static void test_stale(void **state)
     assert_int_equal(sr_bridge_init(&other, longname, sink_publish, &sink, NULL, 0), SR_E_CAPACITY);
 }
 
+
+/* ---- plans ----------------------------------------------------------------------------- */
+
+static uint8_t pbuf[8192];
+
+/* The paper's soccer plan on the geometry of encode_chain: robot at (0, 0), ball at (2, 0),
+ * goal (4, 0); symbols as the planner node sorts them (ballpos, goalpose, startpose). */
+static sr_plan_t a_plan(int32_t seq, int32_t epoch)
+{
+    const sr_plan_domain_t *d = &sr_bindings_soccer;
+    int32_t approach = -1, dribble = -1, at = -1;
+    for (int32_t i = 0; i < d->n_ops; ++i) {
+        approach = strcmp(d->ops[i].name, "approachBall") == 0 ? i : approach;
+        dribble = strcmp(d->ops[i].name, "dribbleBall") == 0 ? i : dribble;
+    }
+    for (int32_t i = 0; i < d->n_links; ++i)
+        if (d->links[i].consumer_op == dribble && strcmp(d->links[i].precondition, "(at ?from)") == 0)
+            at = i;
+    assert_true(approach >= 0 && dribble >= 0 && at >= 0);
+    sr_plan_t p;
+    memset(&p, 0, sizeof p);
+    p.seq = seq;
+    p.epoch = epoch;
+    p.mode = SR_CHAIN_MODE_DEFAULT;
+    p.domain = d->id;
+    p.abi = SR_PLAN_ABI;
+    p.n_symbols = 3;
+    p.symbols[0] = (sr_plan_symbol_t){0, {2.0, 0.0, 0.0, 0.0}};
+    p.symbols[1] = (sr_plan_symbol_t){0, {4.0, 0.0, 0.0, 0.0}};
+    p.symbols[2] = (sr_plan_symbol_t){0, {0.0, 0.0, 0.0, 0.0}};
+    p.n_steps = 2;
+    p.steps[0] = (sr_plan_step_t){approach, 2, {2, 0}};
+    p.steps[1] = (sr_plan_step_t){dribble, 2, {0, 1}};
+    p.n_links = 1;
+    p.links[0] = (sr_plan_link_t){.producer = 1, .consumer = 2, .precondition = at,
+                                  .n_ranges = 1, .param = {7}, .lo = {0.0}, .hi = {0.3}};
+    return p;
+}
+
+/* The wire form of p; counts are sent as they are, entries up to the arrays' size. */
+static int encode_plan(const sr_plan_t *p)
+{
+    static srmsg_plan_t m;
+    memset(&m, 0, sizeof m);
+    m.utime = 123;
+    m.seq = p->seq;
+    m.epoch = p->epoch;
+    m.mode = p->mode;
+    m.domain = p->domain;
+    m.abi = p->abi;
+    m.n_symbols = p->n_symbols;
+    for (int i = 0; i < SR_PLAN_MAX_SYMBOLS; ++i) {
+        m.symbols[i].kind = p->symbols[i].kind;
+        memcpy(m.symbols[i].coord, p->symbols[i].coord, sizeof m.symbols[i].coord);
+    }
+    m.n_steps = p->n_steps;
+    for (int k = 0; k < SR_PLAN_MAX_STEPS; ++k) {
+        m.steps[k].op = p->steps[k].op;
+        m.steps[k].n_args = p->steps[k].n_args;
+        memcpy(m.steps[k].args, p->steps[k].args, sizeof m.steps[k].args);
+    }
+    m.n_links = p->n_links;
+    for (int l = 0; l < SR_PLAN_MAX_LINKS; ++l) {
+        const sr_plan_link_t *a = &p->links[l];
+        srmsg_plan_link_t *b = &m.links[l];
+        b->producer = a->producer;
+        b->consumer = a->consumer;
+        b->precondition = a->precondition;
+        b->n_ranges = a->n_ranges;
+        memcpy(b->param, a->param, sizeof b->param);
+        memcpy(b->lo, a->lo, sizeof b->lo);
+        memcpy(b->hi, a->hi, sizeof b->hi);
+    }
+    const int n = srmsg_plan_t_encode(pbuf, 0, sizeof pbuf, &m);
+    assert_true(n > 0);
+    return n;
+}
+
+static sr_status send_plan(const sr_plan_t *p, int64_t wall)
+{
+    const int n = encode_plan(p);
+    return sr_bridge_handle(&bridge, "SR_PLAN_t1", pbuf, (size_t)n, wall);
+}
+
+static void test_decode_plan(void **state)
+{
+    (void)state;
+    static sr_plan_t out;
+    sr_plan_t p = a_plan(12, 4);
+    p.links[0].lo[3] = -1.5; /* outside the count: carried all the same */
+    int n = encode_plan(&p);
+    assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)n, &out), SR_OK);
+    assert_true(out.seq == 12 && out.epoch == 4 && out.domain == 1 && out.abi == SR_PLAN_ABI);
+    assert_memory_equal(&out.symbols, &p.symbols, sizeof p.symbols);
+    assert_memory_equal(&out.steps, &p.steps, sizeof p.steps);
+    for (int l = 0; l < SR_PLAN_MAX_LINKS; ++l) {
+        assert_true(out.links[l].producer == p.links[l].producer &&
+                    out.links[l].precondition == p.links[l].precondition &&
+                    out.links[l].n_ranges == p.links[l].n_ranges);
+        assert_memory_equal(out.links[l].lo, p.links[l].lo, sizeof p.links[l].lo);
+    }
+    static sr_chain_t c;
+    sr_plan_error_t err;
+    const sr_actions_state_t s = {0};
+    assert_int_equal(sr_plan_instantiate(&out, &s, &c, &err), SR_OK);
+    /* Every truncation, a trailing byte, garbage, another type: SR_E_DECODE. */
+    for (int len = 0; len < n; len += 13)
+        assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)len, &out), SR_E_DECODE);
+    assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)n - 1, &out), SR_E_DECODE);
+    assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)n + 1, &out), SR_E_DECODE);
+    uint32_t x = 777;
+    for (int trial = 0; trial < 50; ++trial) {
+        for (int i = 0; i < n; ++i) {
+            x = x * 1664525u + 1013904223u;
+            pbuf[i] = (uint8_t)(x >> 24);
+        }
+        assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)n, &out), SR_E_DECODE);
+    }
+    const int nc = encode_chain(1, 1);
+    assert_int_equal(sr_bridge_decode_plan(buf, (size_t)nc, &out), SR_E_DECODE);
+    assert_int_equal(sr_bridge_decode_plan(NULL, 10, &out), SR_E_DECODE);
+    assert_int_equal(sr_bridge_decode_plan(pbuf, 10, NULL), SR_E_DECODE);
+    /* Counts outside the arrays decode as sent (and only the arrays are read): the
+     * instantiation refuses them. */
+    p.n_steps = 1000;
+    p.n_symbols = -3;
+    p.n_links = 99;
+    p.steps[0].n_args = 77;
+    n = encode_plan(&p);
+    assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)n, &out), SR_OK);
+    assert_true(out.n_steps == 1000 && out.n_symbols == -3 && out.n_links == 99 &&
+                out.steps[0].n_args == 77);
+    assert_int_equal(sr_plan_instantiate(&out, &s, &c, &err), SR_E_CAPACITY);
+}
+
+/* The plant-fed state of tick k, epoch e. */
+static srmsg_state_t state_of(const plant_t *p, int64_t k, int32_t e)
+{
+    return (srmsg_state_t){.utime = k * 10000, .tick = k, .epoch = e, .domain = 1,
+                            .robot_x = p->x, .robot_y = p->y, .robot_phi = p->phi,
+                            .robot_v = p->v, .robot_omega = p->omega, .ball_x = p->ball_x,
+                            .ball_y = p->ball_y, .ball_held = p->held};
+}
+
+static void expect_request(int32_t epoch, int32_t seq, sr_status status, int32_t step,
+                           int32_t link)
+{
+    const srmsg_plan_request_t *r = &sink.request;
+    if (r->epoch != epoch || r->plan_seq != seq || r->status != status || r->step != step ||
+        r->link != link)
+        fail_msg("request epoch %d seq %d %s step %d link %d, expected epoch %d seq %d %s step "
+                 "%d link %d", r->epoch, r->plan_seq, sr_status_name(r->status), r->step,
+                 r->link, epoch, seq, sr_status_name(status), step, link);
+}
+
+static void test_await_plan(void **state)
+{
+    (void)state;
+    memset(&sink, 0, sizeof sink);
+    int64_t wall = 1000000;
+    assert_int_equal(sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall), SR_OK);
+    assert_int_equal(sr_bridge_set_await_plan(&bridge, true), SR_OK);
+    assert_int_equal(sr_bridge_set_await_plan(NULL, true), SR_E_ARG);
+    sr_bridge_poll(&bridge, wall);
+    assert_int_equal(sink.n_request, 0); /* no state yet: no epoch to ask for */
+
+    /* The first state of epoch 5: a stop with its tick, and a request with the state. */
+    plant_t pl;
+    plant_init(&pl, 0, 0, 0, 0, 2, 0);
+    srmsg_state_t m = state_of(&pl, 0, 5);
+    m.ball_vx = 0.25; /* carried as received */
+    send_state(&m, wall);
+    assert_int_equal(sink.n_cmd, 1);
+    assert_true(sink.cmd.tick == 0 && sink.cmd.epoch == 5 && sink.cmd.flags == SRMSG_CMD_T_FLAG_STOP);
+    assert_int_equal(sink.n_request, 1);
+    expect_request(5, -1, SR_IDLE, 0, -1);
+    assert_true(sink.request.state.epoch == 5 && sink.request.state.ball_x == 2.0 &&
+                sink.request.state.ball_vx == 0.25 && sink.request.state.domain == 1);
+    /* The same state again (a resent reset): another stop, no request (rate limit). */
+    send_state(&m, wall + 1000);
+    assert_true(sink.n_cmd == 2 && sink.n_stop == 2 && sink.n_request == 1);
+    /* A lock-stepped plant holds: the poll repeats the request every 500 ms, no sooner. */
+    sr_bridge_poll(&bridge, wall + SR_BRIDGE_PLAN_REQUEST_US - 1);
+    assert_int_equal(sink.n_request, 1);
+    sr_bridge_poll(&bridge, wall + SR_BRIDGE_PLAN_REQUEST_US);
+    assert_int_equal(sink.n_request, 2);
+    expect_request(5, -1, SR_IDLE, 0, -1);
+    sr_bridge_poll(&bridge, wall + SR_BRIDGE_PLAN_REQUEST_US + 100000);
+    assert_int_equal(sink.n_request, 2);
+    wall += SR_BRIDGE_PLAN_REQUEST_US + 200000;
+
+    /* Garbage and a truncated plan: counted, dropped, nothing else. */
+    memset(pbuf, 0x5A, 100);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_PLAN_t1", pbuf, 100, wall), SR_E_DECODE);
+    sr_plan_t good = a_plan(40, 5);
+    const int n = encode_plan(&good);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_PLAN_t1", pbuf, (size_t)n / 2, wall),
+                     SR_E_DECODE);
+    assert_int_equal(bridge.n_malformed, 2);
+    assert_true(sink.n_request == 2 && bridge.state == SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
+
+    /* Rejected plans: IDLE, counted, last_status, a request at once naming plan and fault. */
+    sr_plan_t bad = a_plan(41, 5);
+    bad.steps[0].op = 99;
+    assert_int_equal(send_plan(&bad, wall), SR_E_PLAN_OPERATOR);
+    assert_int_equal(sink.n_request, 3);
+    expect_request(5, 41, SR_E_PLAN_OPERATOR, 1, -1);
+    assert_int_equal(bridge.n_malformed, 3);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
+    assert_int_equal(bridge.last_status, SR_E_PLAN_OPERATOR);
+    bad = a_plan(42, 5);
+    bad.links[0].lo[0] = 0.5;
+    bad.links[0].hi[0] = 0.6;
+    assert_int_equal(send_plan(&bad, wall), SR_E_RANGE_EMPTY);
+    expect_request(5, 42, SR_E_RANGE_EMPTY, 1, 0);
+    bad = a_plan(43, 5);
+    bad.mode = 9;
+    assert_int_equal(send_plan(&bad, wall), SR_E_MODE);
+    expect_request(5, 43, SR_E_MODE, 0, -1);
+    assert_int_equal(sink.n_request, 5);
+    /* Still stopped; the periodic request repeats the last fault. */
+    send_state(&m, wall);
+    assert_true(sink.cmd.flags == SRMSG_CMD_T_FLAG_STOP && sink.n_request == 5);
+    sr_bridge_poll(&bridge, wall + SR_BRIDGE_PLAN_REQUEST_US);
+    assert_int_equal(sink.n_request, 6);
+    expect_request(5, 43, SR_E_MODE, 0, -1);
+    wall += SR_BRIDGE_PLAN_REQUEST_US;
+    sr_bridge_poll(&bridge, wall + 20000); /* the status with the counters */
+    assert_int_equal(sink.status.n_malformed, 5);
+    assert_int_equal(sink.status.last_status, SR_E_MODE);
+    assert_int_equal(sink.n_moving, 0);
+
+    /* The good plan: made from the stored state of tick 0 and started on it at once, so the
+     * held plant gets its command for tick 0. */
+    const int cmds = sink.n_cmd;
+    assert_int_equal(send_plan(&good, wall), SR_OK);
+    assert_int_equal(sink.n_cmd, cmds + 1);
+    assert_true(sink.cmd.tick == 0 && sink.cmd.epoch == 5 && sink.cmd.flags == 0);
+    assert_true(sink.cmd.v > 0.0 || sink.cmd.omega != 0.0);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    assert_int_equal(sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    assert_int_equal(sink.status.chain_seq, 40);
+    assert_int_equal(sink.status.epoch, 5);
+    assert_true(bridge.n_chain == 1 && bridge.n_plan == 1);
+    /* The node's answer to a repeated request, the same plan again: no restart. */
+    assert_int_equal(send_plan(&good, wall), SR_OK);
+    assert_true(sink.n_cmd == cmds + 1 && bridge.n_plan_duplicate == 1 && bridge.n_plan == 1);
+
+    /* Closed loop to the end; no stop, no request while the chain runs. */
+    const int requests = sink.n_request;
+    sr_actions_cmd_t c = {sink.cmd.v, sink.cmd.omega};
+    plant_step(&pl, &c, 0.01);
+    int64_t k = 1;
+    for (; k < 2000 && bridge.state != SRMSG_RUNTIME_STATUS_T_STATE_DONE; ++k) {
+        wall += 10000;
+        const srmsg_state_t s = state_of(&pl, k, 5);
+        const int before = sink.n_cmd;
+        send_state(&s, wall);
+        assert_int_equal(sink.n_cmd, before + 1);
+        assert_true(sink.cmd.tick == k && sink.cmd.flags == 0);
+        c = (sr_actions_cmd_t){sink.cmd.v, sink.cmd.omega};
+        plant_step(&pl, &c, 0.01);
+        sr_bridge_poll(&bridge, wall);
+    }
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_DONE);
+    assert_int_equal(sink.n_exec, 2);
+    assert_true(sink.exec[0].chain_seq == 40 && sink.exec[1].status == SR_OK);
+    for (int i = 0; i < sink.n_exec; ++i)
+        srmsg_exec_event_t_decode_cleanup(&sink.exec[i]);
+    assert_int_equal(sink.n_request, requests);
+    /* Done: zeros, not stops; the episode is over, not waiting. */
+    m = state_of(&pl, k, 5);
+    send_state(&m, wall + 10000);
+    assert_true(sink.cmd.flags == 0 && sink.cmd.v == 0.0 && sink.n_request == requests);
+    sr_bridge_poll(&bridge, wall + 10 * SR_BRIDGE_PLAN_REQUEST_US);
+    assert_int_equal(sink.n_request, requests);
+
+    /* A new episode: stop, and a request for it at once. */
+    m = state_of(&pl, 0, 6);
+    send_state(&m, wall + 20000);
+    assert_true(sink.cmd.flags == SRMSG_CMD_T_FLAG_STOP && sink.cmd.epoch == 6);
+    assert_int_equal(sink.n_request, requests + 1);
+    expect_request(6, -1, SR_IDLE, 0, -1);
+}
+
+/* A plan that comes before any state of its epoch: checked at once, made from the epoch's
+ * first state and started on it. */
+static void test_plan_before_its_state(void **state)
+{
+    (void)state;
+    memset(&sink, 0, sizeof sink);
+    int64_t wall = 0;
+    sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall);
+    sr_bridge_set_await_plan(&bridge, true);
+    /* A bad one is refused at once, before its state. */
+    sr_plan_t bad = a_plan(60, 8);
+    bad.steps[1].n_args = 1;
+    assert_int_equal(send_plan(&bad, wall), SR_E_PLAN_ARITY);
+    assert_int_equal(sink.n_request, 1);
+    expect_request(8, 60, SR_E_PLAN_ARITY, 2, -1);
+    /* A good one waits: READY with its seq, nothing commanded. */
+    const sr_plan_t good = a_plan(61, 8);
+    assert_int_equal(send_plan(&good, wall), SR_OK);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    assert_true(sink.status.state == SRMSG_RUNTIME_STATUS_T_STATE_READY && sink.status.chain_seq == 61);
+    assert_int_equal(sink.n_cmd, 0);
+    /* A state of the episode before: stopped and asked for (no chain for epoch 7). */
+    plant_t pl;
+    plant_init(&pl, 0, 0, 0, 0, 2, 0);
+    srmsg_state_t m = state_of(&pl, 3, 7);
+    send_state(&m, wall);
+    assert_true(sink.cmd.flags == SRMSG_CMD_T_FLAG_STOP && sink.cmd.epoch == 7);
+    expect_request(7, -1, SR_IDLE, 0, -1);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    /* The first state of epoch 8: made from it, and it gets the chain's first command. */
+    m = state_of(&pl, 0, 8);
+    m.robot_x = 0.5;
+    send_state(&m, wall + 10000);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    assert_true(sink.cmd.tick == 0 && sink.cmd.epoch == 8 && sink.cmd.flags == 0 && sink.cmd.v > 0.0);
+    assert_int_equal(sink.status.chain_seq, 61);
+    assert_true(bridge.exec.chain.actions[0].params[0].value == 0.5 + SR_DRIBBLER_OFFSET);
+    /* An SR_CHAIN replaces a plan's chain as it always did. */
+    const int nc = encode_chain(62, 8);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)nc, wall), SR_OK);
+    assert_true(bridge.state == SRMSG_RUNTIME_STATUS_T_STATE_READY && !bridge.chain_from_plan);
+}
+
+/* A chain made from a plan fails: a request at once naming the plan, the fault and the
+ * step; stopped until a new plan, which starts on the stored state at once. Without
+ * await-plan mode the request goes out too (once), the answers stay plain zeros. */
+static void test_failed_plan_chain_asks_again(void **state)
+{
+    (void)state;
+    for (int await = 0; await < 2; ++await) {
+        memset(&sink, 0, sizeof sink);
+        int64_t wall = 0;
+        sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall);
+        sr_bridge_set_await_plan(&bridge, await != 0);
+        /* One dribbleBall with no ball anywhere near: SR_E_BALL_LOST after 0.5 s. */
+        sr_plan_t p = a_plan(70, 2);
+        p.n_steps = 1;
+        p.steps[0] = p.steps[1];
+        p.steps[0].args[0] = 2;
+        p.n_links = 0;
+        srmsg_state_t m = a_state(0, 2);
+        m.ball_x = 9.0;
+        send_state(&m, wall);
+        assert_int_equal(sink.n_request, await);
+        assert_int_equal(send_plan(&p, wall), SR_OK);
+        assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+        int64_t k = 1;
+        for (; k < 200 && bridge.state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING; ++k) {
+            m = a_state(k, 2);
+            m.ball_x = 9.0;
+            send_state(&m, wall += 10000);
+        }
+        assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_FAILED);
+        assert_int_equal(bridge.last_status, SR_E_BALL_LOST);
+        assert_int_equal(sink.n_request, await + 1);
+        expect_request(2, 70, SR_E_BALL_LOST, 1, -1);
+        assert_int_equal(sink.cmd.flags, await ? SRMSG_CMD_T_FLAG_STOP : 0);
+        assert_true(sink.cmd.v == 0.0 && sink.cmd.omega == 0.0);
+        /* Failed: stops (await) and the request repeated at the rate limit. */
+        m = a_state(k, 2);
+        send_state(&m, wall += 10000);
+        assert_int_equal(sink.cmd.flags, await ? SRMSG_CMD_T_FLAG_STOP : 0);
+        sr_bridge_poll(&bridge, wall + SR_BRIDGE_PLAN_REQUEST_US);
+        assert_int_equal(sink.n_request, await ? 3 : 1);
+        expect_request(2, 70, SR_E_BALL_LOST, 1, -1);
+        /* A new plan: started on the stored state at once. */
+        const int cmds = sink.n_cmd;
+        const sr_plan_t again = a_plan(71, 2);
+        assert_int_equal(send_plan(&again, wall), SR_OK);
+        assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+        assert_int_equal(sink.n_cmd, cmds + 1);
+        assert_true(sink.cmd.tick == k && sink.cmd.flags == 0);
+        assert_int_equal(sink.n_exec, 1); /* the failed action's event */
+        assert_int_equal(sink.exec[0].status, SR_E_BALL_LOST);
+        srmsg_exec_event_t_decode_cleanup(&sink.exec[0]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -313,6 +715,10 @@ int main(void)
         cmocka_unit_test(test_decode_chain),
         cmocka_unit_test(test_protocol),
         cmocka_unit_test(test_stale),
+        cmocka_unit_test(test_decode_plan),
+        cmocka_unit_test(test_await_plan),
+        cmocka_unit_test(test_plan_before_its_state),
+        cmocka_unit_test(test_failed_plan_chain_asks_again),
     };
     return cmocka_run_group_tests_name("bridge", tests, NULL, NULL);
 }

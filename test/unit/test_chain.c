@@ -110,6 +110,15 @@ static void test_fill_generic_and_clamped(void **state)
     assert_int_equal(sr_chain_fill(&c, SR_CHAIN_MODE_DEFAULT), SR_OK);
     sr_chain_params(&c, 0, p);
     assert_near(p[SR_ACTIONS_P_PHIG], 1.5 * PI, 1e-12);
+
+    /* The middle of a finite range near DBL_MAX is finite and inside it. */
+    paper_chain(&c);
+    c.actions[1].params[SR_ACTIONS_P_XG] = range(21, 1.3e308, 1.5e308);
+    assert_int_equal(sr_chain_validate(&c), SR_OK);
+    assert_int_equal(sr_chain_fill(&c, SR_CHAIN_MODE_DEFAULT), SR_OK);
+    sr_chain_params(&c, 1, q);
+    assert_true(isfinite(q[SR_ACTIONS_P_XG]) && q[SR_ACTIONS_P_XG] >= 1.3e308 &&
+                q[SR_ACTIONS_P_XG] <= 1.5e308);
 }
 
 static void test_fill_lifecycle_and_mode(void **state)

@@ -22,11 +22,14 @@
 extern "C" {
 #endif
 
-/* Values equal action_t.ACTION_* (checked in the bridge). */
+/* Every action type of the runtime; values equal action_t.ACTION_* (checked in the bridge).
+ * The soccer controllers are here; the arm's reach (8 parameters, docs/reach.md) is run by
+ * sr/arm_exec.h on sr/reach.h's controller. */
 typedef enum {
     SR_ACTIONS_GOTO_POSE = 1,
     SR_ACTIONS_APPROACH_BALL = 2,
-    SR_ACTIONS_DRIBBLE_BALL = 3
+    SR_ACTIONS_DRIBBLE_BALL = 3,
+    SR_ACTIONS_REACH = 4
 } sr_actions_type;
 
 /* Parameter order of every soccer action; 0..3 are the start, 4..7 the goal. */
@@ -81,23 +84,34 @@ typedef struct {
     int32_t seat_steps;       /* dribbleBall: consecutive steps with the ball seated */
 } sr_actions_t;
 
+/* Any action type above (a chain may hold it: sr_chain_validate). */
 bool sr_actions_type_known(int32_t type);
 
-/* Parameters a type takes (SR_ACTIONS_N_PARAMS), 0 for an unknown type. */
+/* The soccer actions, the ones whose controllers are here (sr_exec runs them). */
+bool sr_actions_type_soccer(int32_t type);
+
+/* Parameters a type takes (SR_ACTIONS_N_PARAMS; SR_REACH_N_PARAMS = 8 for reach), 0 for an
+ * unknown type. */
 int32_t sr_actions_n_params(int32_t type);
 
-/* "goToPose", "approachBall", "dribbleBall"; "unknown" otherwise. */
+/* "goToPose", "approachBall", "dribbleBall", "reach"; "unknown" otherwise. */
 const char *sr_actions_name(int32_t type);
 
 /* True for the speed parameters (vtra, vtrag), the ones the default fill takes at the top. */
 bool sr_actions_param_is_speed(int32_t index);
 
-/* The start parameters (x, y, phi, vtra) of an action of this type in state *s. */
+/* True for the parameters of a soccer action that are headings (phi, phig): angles the
+ * refiner may wrap around (sr/refine.h). False for every other type and index. */
+bool sr_actions_param_is_heading(int32_t type, int32_t index);
+
+/* The start parameters (x, y, phi, vtra) of a soccer action of this type in state *s
+ * (SR_E_ACTION_TYPE for any other type). */
 sr_status sr_actions_start_params(int32_t type, const sr_actions_state_t *s,
                                   double start[SR_ACTIONS_N_START]);
 
-/* Starts a controller towards params[4..7]. prev is the command in force (the previous
- * action's last one, or the measured motion), so a hand-over is continuous. */
+/* Starts a soccer controller towards params[4..7] (SR_E_ACTION_TYPE for any other type).
+ * prev is the command in force (the previous action's last one, or the measured motion), so
+ * a hand-over is continuous. */
 sr_status sr_actions_start(sr_actions_t *a, const sr_config_t *cfg, int32_t type,
                            const double params[SR_ACTIONS_N_PARAMS],
                            const sr_actions_cmd_t *prev);

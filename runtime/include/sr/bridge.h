@@ -7,6 +7,7 @@
 #ifndef SR_BRIDGE_H
 #define SR_BRIDGE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -18,6 +19,8 @@ extern "C" {
 
 #define SR_BRIDGE_CHANNEL_MAX 64   /* longest channel name, suffix and NUL included */
 #define SR_BRIDGE_TX_MAX 512       /* largest encoded message the bridge publishes */
+/* Await-plan mode: plan requests at most this often while no chain runs (wall time). */
+#define SR_BRIDGE_PLAN_REQUEST_US 500000
 
 /* Returns 0 on success, like lcm_publish. */
 typedef int (*sr_bridge_publish_fn)(void *ctx, const char *channel, const void *buf,
@@ -30,7 +33,7 @@ typedef struct {
     sr_actions_state_t state;
 } sr_bridge_state_msg_t;
 
-/* A decoded chain_t, validated and filled. */
+/* A decoded chain_t, validated and filled (also the scratch a plan is instantiated in). */
 typedef struct {
     int32_t seq, epoch;
     int8_t mode;
@@ -40,10 +43,20 @@ typedef struct {
 typedef struct {
     char state[SR_BRIDGE_CHANNEL_MAX], cmd[SR_BRIDGE_CHANNEL_MAX],
         chain[SR_BRIDGE_CHANNEL_MAX], exec[SR_BRIDGE_CHANNEL_MAX],
-        status[SR_BRIDGE_CHANNEL_MAX], refine[SR_BRIDGE_CHANNEL_MAX];
+        status[SR_BRIDGE_CHANNEL_MAX], refine[SR_BRIDGE_CHANNEL_MAX],
+        plan[SR_BRIDGE_CHANNEL_MAX], plan_request[SR_BRIDGE_CHANNEL_MAX];
 } sr_bridge_channels_t;
 
-/* Caller-owned (about 39 kB, the executor's refiner workspace included: make it static). Fields read-only for the application. */
+/* What the next plan request says (plan_request_t). */
+typedef struct {
+    int32_t epoch;                 /* -1: none made yet */
+    int32_t plan_seq;              /* the plan rejected or failed, -1: none */
+    int32_t status;                /* why: SR_IDLE (no plan yet), or the failure */
+    int32_t step, link;
+} sr_bridge_plan_request_t;
+
+/* Caller-owned (about 37 kB, the executor's refiner workspace and two plans included: make
+ * it static). Fields read-only for the application. */
 typedef struct {
     sr_bridge_channels_t ch;
     sr_bridge_publish_fn publish;
@@ -55,6 +68,20 @@ typedef struct {
     sr_clock_t clock;
     sr_exec_t exec;
     sr_bridge_chain_msg_t rx_chain;
+
+    /* Plans (SR_PLAN) and await-plan mode (docs/protocol.md). */
+    bool await_plan;               /* stop-answer states and ask while no chain is there */
+    bool chain_from_plan;          /* the loaded chain (chain_seq) was made from a plan */
+    bool plan_pending;             /* `pending` waits for the first state of its epoch */
+    sr_plan_t rx_plan;             /* the plan being handled */
+    sr_plan_t pending;
+    sr_plan_error_t plan_err;      /* where the last rejected plan failed */
+    bool have_state;               /* last_state holds the latest accepted state */
+    bool last_state_running;       /* ... and a running chain answered it */
+    sr_bridge_state_msg_t last_state;
+    sr_bridge_plan_request_t request;
+    int64_t n_plan, n_plan_rejected, n_plan_duplicate, n_plan_request;
+    int64_t wall_last_request_us;
 
     int8_t state;                  /* runtime_status_t.STATE_* */
     int32_t chain_seq, chain_epoch;
@@ -73,6 +100,12 @@ typedef struct {
 sr_status sr_bridge_init(sr_bridge_t *bridge, const char *suffix, sr_bridge_publish_fn publish,
                          void *publish_ctx, const sr_log_t *log, int64_t wall_us);
 
+/* Await-plan mode (off after init): while there is no chain for a state's epoch (IDLE,
+ * FAILED, a rejected plan) every state is answered with a zero command flagged FLAG_STOP,
+ * and a plan_request_t goes out on the first such state of an epoch and then every
+ * SR_BRIDGE_PLAN_REQUEST_US of wall time (docs/protocol.md). */
+sr_status sr_bridge_set_await_plan(sr_bridge_t *bridge, bool on);
+
 /* One received message. Unknown channels are ignored; anything that fails to decode is
  * counted in n_malformed and dropped. Returns the decode/validation status. */
 sr_status sr_bridge_handle(sr_bridge_t *bridge, const char *channel, const void *buf,
@@ -82,9 +115,13 @@ sr_status sr_bridge_handle(sr_bridge_t *bridge, const char *channel, const void 
 sr_status sr_bridge_poll(sr_bridge_t *bridge, int64_t wall_us);
 
 /* The decoders, socket-free. State: SR_E_DECODE, or SR_E_NOT_FINITE for NaN/inf.
- * Chain: SR_E_DECODE, or the status of sr_chain_validate / sr_chain_fill. */
+ * Chain: SR_E_DECODE, or the status of sr_chain_validate / sr_chain_fill.
+ * Plan: SR_E_DECODE (truncated, trailing bytes, another type) or SR_OK; the counts are
+ * copied as sent and only the entries inside the arrays are read, so sr_plan_instantiate
+ * reports a count outside its array (SR_E_CAPACITY). */
 sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_msg_t *out);
 sr_status sr_bridge_decode_chain(const void *buf, size_t len, sr_bridge_chain_msg_t *out);
+sr_status sr_bridge_decode_plan(const void *buf, size_t len, sr_plan_t *out);
 
 #ifdef __cplusplus
 }

@@ -66,6 +66,19 @@ typedef struct {
 
 typedef void (*sr_exec_event_fn)(void *ctx, const sr_exec_event_t *event);
 
+/* The refinement an executor runs as each action starts (set by sr_exec_set_models, or
+ * sr_arm_exec_set_models for the arm): its models, options and wall clock, and the last
+ * run's problem and result, for the event. Read-only for the application. */
+typedef struct {
+    const sr_model_registry_t *models;
+    const sr_clock_t *wall;
+    sr_refine_opts_t opts;
+    sr_refine_work_t work;
+    sr_refine_problem_t problem;
+    sr_refine_result_t result;
+    sr_status status;
+} sr_exec_refiner_t;
+
 /* Caller-owned; all fields read-only for the application. */
 typedef struct {
     bool initialised;
@@ -84,14 +97,7 @@ typedef struct {
     int64_t start_tick, start_us;
     sr_actions_cmd_t last_cmd;
 
-    /* Refinement: set by sr_exec_set_models; the last run's result, for the event. */
-    const sr_model_registry_t *models;
-    const sr_clock_t *wall;
-    sr_refine_opts_t refine_opts;
-    sr_refine_work_t refine_work;
-    sr_refine_problem_t refine_problem;
-    sr_refine_result_t refine_result;
-    sr_status refine_status;
+    sr_exec_refiner_t refiner;               /* set by sr_exec_set_models */
     double predicted;                        /* of the current action */
 } sr_exec_t;
 
@@ -106,8 +112,9 @@ sr_status sr_exec_init(sr_exec_t *exec, const sr_config_t *cfg, const sr_clock_t
 sr_status sr_exec_set_models(sr_exec_t *exec, const sr_model_registry_t *models,
                              const sr_refine_opts_t *opts, const sr_clock_t *wall);
 
-/* Copies a validated and filled chain (SR_E_LIFECYCLE otherwise) and replaces any chain
- * that was running, without an event for it. */
+/* Copies a validated and filled chain (SR_E_LIFECYCLE otherwise) of soccer actions
+ * (SR_E_ACTION_TYPE for another type: the arm's reach runs on sr/arm_exec.h) and replaces
+ * any chain that was running, without an event for it. */
 sr_status sr_exec_load(sr_exec_t *exec, const sr_chain_t *chain);
 
 /* Drops the chain: IDLE, zero commands. */

@@ -29,6 +29,16 @@
  *   LEAD_POSE_30CM      L = 0.3 m
  * Training chooses each action's transform by cross-validation (docs/models.md).
  *
+ * Reach transform (the arm's reach action), parameters (q0 pan, q0 tilt, v0 pan, v0 tilt,
+ * q1 pan, q1 tilt, v1 pan, v1 tilt):
+ *   0, 1  d_pan, d_tilt    distance to go per joint, |q1_j - q0_j| [rad]
+ *   2, 3  u0_pan, u0_tilt  start velocity along the motion, s_j v0_j [rad/s]
+ *   4, 5  u1_pan, u1_tilt  way-point velocity along the motion, s_j v1_j [rad/s]
+ *   6     d_max            max(d_pan, d_tilt): the slower joint sets a synchronised
+ *                          ramp's duration (docs/reach.md)
+ * with s_j = -1 when q1_j < q0_j, else +1. Mirror symmetry again: a joint moved the other
+ * way with its velocities negated takes as long.
+ *
  * atan2, cos and sin here are the transform's own (transform.h: a table and a polynomial
  * each, within 3 ulp of the exact functions; glibc's only for headings beyond 2^16 rad or
  * infinite distances), so that the runtime and the Python reference of
@@ -50,7 +60,8 @@ extern "C" {
 typedef enum {
     SR_FEATURES_POSE_TO_POSE = 1,
     SR_FEATURES_LEAD_POSE_50CM = 2,
-    SR_FEATURES_LEAD_POSE_30CM = 3
+    SR_FEATURES_LEAD_POSE_30CM = 3,
+    SR_FEATURES_REACH = 4
 } sr_features_kind;
 
 enum {
@@ -62,6 +73,18 @@ enum {
     SR_FEATURES_P2P_N
 };
 #define SR_FEATURES_P2P_N_PARAMS 8
+
+enum {
+    SR_FEATURES_REACH_D_PAN = 0,
+    SR_FEATURES_REACH_D_TILT,
+    SR_FEATURES_REACH_U0_PAN,
+    SR_FEATURES_REACH_U0_TILT,
+    SR_FEATURES_REACH_U1_PAN,
+    SR_FEATURES_REACH_U1_TILT,
+    SR_FEATURES_REACH_D_MAX,
+    SR_FEATURES_REACH_N
+};
+#define SR_FEATURES_REACH_N_PARAMS 8
 
 /* Features a transform makes, parameters it takes; 0 for an unknown kind. */
 int32_t sr_features_count(int32_t kind);

@@ -20,8 +20,9 @@
  *                      tournament selection, blend crossover, Gaussian mutation, elitism.
  *
  * A variable whose range spans a full turn (hi - lo >= 2 pi) and that only ever enters a
- * term as a heading (phi or phig of a pose transform) is periodic: the compass search wraps
- * it around instead of stopping at the bounds (the GA clamps it, a textbook GA).
+ * term as a heading (phi or phig of a soccer action's pose transform) is periodic: the
+ * compass search wraps it around instead of stopping at the bounds (the GA clamps it, a
+ * textbook GA). Nothing else is (the arm's reach velocities are clamped).
  *
  * Evaluations are counted in model predictions: a move of one variable predicts only the
  * terms that use it again. The budget and the reported evals are in cost evaluations of
@@ -123,7 +124,8 @@ sr_status sr_refine_run(const sr_refine_problem_t *p, const sr_refine_opts_t *op
                         sr_refine_result_t *result);
 
 /* Refines the free values of a validated, filled chain before its action `first` starts,
- * with that action's start parameters (x, y, phi, vtra) measured, `start`:
+ * with that action's start parameters 0..3 measured, `start` (soccer: x, y, phi, vtra;
+ * the arm's reach: q0 pan, q0 tilt, v0 pan, v0 tilt):
  *   SR_CHAIN_MODE_REFINED  every free value used by actions first..n-1 (except those of the
  *                          measured start) for the sum of those actions' durations;
  *   SR_CHAIN_MODE_GREEDY   the free values of action `first` alone for its own duration;

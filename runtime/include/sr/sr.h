@@ -12,5 +12,8 @@
 #include "sr/model.h"
 #include "sr/refine.h"
 #include "sr/exec.h"
+#include "sr/reach.h"
+#include "sr/arm_exec.h"
+#include "sr/plan.h"
 
 #endif /* SR_SR_H */

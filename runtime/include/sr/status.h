@@ -42,7 +42,9 @@ extern "C" {
     X(SR_E_NO_CONTROLLER, -24, "plan operator without a controller in this runtime") \
     X(SR_E_UNREACHABLE,  -25, "the point is out of the arm's reach (off its sphere)")      \
     X(SR_E_JOINT_LIMIT,  -26, "the solution lies outside the joint limits")               \
-    X(SR_E_SINGULAR,     -27, "singular pose: the Jacobian has (nearly) lost rank")
+    X(SR_E_SINGULAR,     -27, "singular pose: the Jacobian has (nearly) lost rank")  \
+    X(SR_E_RAMP_INFEASIBLE, -28, "no ramp profile reaches the way-point at its velocity, or the joints cannot arrive together") \
+    X(SR_E_LIMIT,        -29, "a speed or acceleration beyond the robot's limit")
 
 #define SR_STATUS_ENUM_(name, value, text) name = (value),
 typedef enum { SR_STATUS_LIST(SR_STATUS_ENUM_) } sr_status;

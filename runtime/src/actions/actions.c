@@ -15,18 +15,27 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "sr/reach.h"
+
 #include "control.h"
 #include "plan.h"
 
-bool sr_actions_type_known(int32_t type)
+bool sr_actions_type_soccer(int32_t type)
 {
     return type == SR_ACTIONS_GOTO_POSE || type == SR_ACTIONS_APPROACH_BALL
         || type == SR_ACTIONS_DRIBBLE_BALL;
 }
 
+bool sr_actions_type_known(int32_t type)
+{
+    return sr_actions_type_soccer(type) || type == SR_ACTIONS_REACH;
+}
+
 int32_t sr_actions_n_params(int32_t type)
 {
-    return sr_actions_type_known(type) ? SR_ACTIONS_N_PARAMS : 0;
+    if (type == SR_ACTIONS_REACH)
+        return SR_REACH_N_PARAMS;
+    return sr_actions_type_soccer(type) ? SR_ACTIONS_N_PARAMS : 0;
 }
 
 const char *sr_actions_name(int32_t type)
@@ -38,6 +47,8 @@ const char *sr_actions_name(int32_t type)
         return "approachBall";
     case SR_ACTIONS_DRIBBLE_BALL:
         return "dribbleBall";
+    case SR_ACTIONS_REACH:
+        return "reach";
     default:
         return "unknown";
     }
@@ -46,6 +57,11 @@ const char *sr_actions_name(int32_t type)
 bool sr_actions_param_is_speed(int32_t index)
 {
     return index == SR_ACTIONS_P_VTRA || index == SR_ACTIONS_P_VTRAG;
+}
+
+bool sr_actions_param_is_heading(int32_t type, int32_t index)
+{
+    return sr_actions_type_soccer(type) && (index == SR_ACTIONS_P_PHI || index == SR_ACTIONS_P_PHIG);
 }
 
 /* Offset of the reference point ahead of the robot centre. */
@@ -59,7 +75,7 @@ sr_status sr_actions_start_params(int32_t type, const sr_actions_state_t *s,
 {
     if (s == NULL || start == NULL)
         return SR_E_ARG;
-    if (!sr_actions_type_known(type))
+    if (!sr_actions_type_soccer(type))
         return SR_E_ACTION_TYPE;
     const double off = ref_offset(type);
     start[SR_ACTIONS_P_X] = s->x + off * cos(s->phi);
@@ -75,7 +91,7 @@ sr_status sr_actions_start(sr_actions_t *a, const sr_config_t *cfg, int32_t type
 {
     if (a == NULL || cfg == NULL || params == NULL || prev == NULL)
         return SR_E_ARG;
-    if (!sr_actions_type_known(type))
+    if (!sr_actions_type_soccer(type))
         return SR_E_ACTION_TYPE;
     for (int i = 0; i < SR_ACTIONS_N_PARAMS; ++i)
         if (!isfinite(params[i]))
@@ -326,6 +342,8 @@ sr_status sr_actions_step(sr_actions_t *a, const sr_actions_state_t *s, sr_actio
             ++a->seat_steps;
         plan_step(a, s, a->seat_steps < seat_need, cmd);
         return SR_OK;
+    case SR_ACTIONS_REACH: /* not a soccer controller: sr_actions_start refuses it */
+        break;
     }
     return SR_E_ACTION_TYPE;
 }

@@ -24,10 +24,24 @@ _Static_assert(SR_CHAIN_MODE_GREEDY == SRMSG_CHAIN_T_MODE_GREEDY, "MODE_GREEDY")
 _Static_assert(SR_CHAIN_MODE_REFINED == SRMSG_CHAIN_T_MODE_REFINED, "MODE_REFINED");
 _Static_assert(SR_REFINE_COMPASS == SRMSG_REFINE_REPORT_T_STRATEGY_COMPASS, "STRATEGY_COMPASS");
 _Static_assert(SR_REFINE_GA == SRMSG_REFINE_REPORT_T_STRATEGY_GA, "STRATEGY_GA");
+_Static_assert(SR_ARRAY_LEN(((srmsg_plan_t *)0)->symbols) == SR_PLAN_MAX_SYMBOLS, "plan_t.symbols");
+_Static_assert(SR_ARRAY_LEN(((srmsg_plan_t *)0)->steps) == SR_PLAN_MAX_STEPS, "plan_t.steps");
+_Static_assert(SR_ARRAY_LEN(((srmsg_plan_t *)0)->links) == SR_PLAN_MAX_LINKS, "plan_t.links");
+_Static_assert(SR_ARRAY_LEN(((srmsg_plan_symbol_t *)0)->coord) == SR_PLAN_N_COORDS,
+               "plan_symbol_t.coord");
+_Static_assert(SR_ARRAY_LEN(((srmsg_plan_step_t *)0)->args) == SR_PLAN_MAX_ARGS, "plan_step_t.args");
+_Static_assert(SR_ARRAY_LEN(((srmsg_plan_link_t *)0)->param) == SR_PLAN_MAX_RANGES &&
+               SR_ARRAY_LEN(((srmsg_plan_link_t *)0)->lo) == SR_PLAN_MAX_RANGES &&
+               SR_ARRAY_LEN(((srmsg_plan_link_t *)0)->hi) == SR_PLAN_MAX_RANGES,
+               "plan_link_t ranges");
 
 /* Decode targets: fixed-size, so static storage suffices (one bridge per process). */
 static srmsg_state_t rx_state;
 static srmsg_chain_t rx_chain;
+static srmsg_plan_t rx_plan;
+/* The latest accepted state as received, for the plan requests (valid while the bridge's
+ * have_state is set). */
+static srmsg_state_t rx_last_state;
 
 sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_msg_t *out)
 {
@@ -93,6 +107,56 @@ sr_status sr_bridge_decode_chain(const void *buf, size_t len, sr_bridge_chain_ms
     return sr_chain_fill(c, m->mode);
 }
 
+static int32_t in_array(int32_t n, int32_t cap)
+{
+    return n < 0 ? 0 : (n > cap ? cap : n);
+}
+
+sr_status sr_bridge_decode_plan(const void *buf, size_t len, sr_plan_t *out)
+{
+    if (buf == NULL || out == NULL || len > INT_MAX)
+        return SR_E_DECODE;
+    const int n = srmsg_plan_t_decode(buf, 0, (int)len, &rx_plan);
+    if (n < 0 || (size_t)n != len)
+        return SR_E_DECODE;
+    const srmsg_plan_t *m = &rx_plan;
+    memset(out, 0, sizeof *out);
+    out->seq = m->seq;
+    out->epoch = m->epoch;
+    out->mode = m->mode;
+    out->domain = m->domain;
+    out->abi = m->abi;
+    /* Counts as sent (sr_plan_instantiate checks them); entries up to the arrays' size. */
+    out->n_symbols = m->n_symbols;
+    for (int32_t i = 0; i < in_array(m->n_symbols, SR_PLAN_MAX_SYMBOLS); ++i) {
+        out->symbols[i].kind = m->symbols[i].kind;
+        for (int32_t c = 0; c < SR_PLAN_N_COORDS; ++c)
+            out->symbols[i].coord[c] = m->symbols[i].coord[c];
+    }
+    out->n_steps = m->n_steps;
+    for (int32_t k = 0; k < in_array(m->n_steps, SR_PLAN_MAX_STEPS); ++k) {
+        out->steps[k].op = m->steps[k].op;
+        out->steps[k].n_args = m->steps[k].n_args;
+        for (int32_t j = 0; j < SR_PLAN_MAX_ARGS; ++j)
+            out->steps[k].args[j] = m->steps[k].args[j];
+    }
+    out->n_links = m->n_links;
+    for (int32_t l = 0; l < in_array(m->n_links, SR_PLAN_MAX_LINKS); ++l) {
+        const srmsg_plan_link_t *ml = &m->links[l];
+        sr_plan_link_t *ol = &out->links[l];
+        ol->producer = ml->producer;
+        ol->consumer = ml->consumer;
+        ol->precondition = ml->precondition;
+        ol->n_ranges = ml->n_ranges;
+        for (int32_t j = 0; j < SR_PLAN_MAX_RANGES; ++j) {
+            ol->param[j] = ml->param[j];
+            ol->lo[j] = ml->lo[j];
+            ol->hi[j] = ml->hi[j];
+        }
+    }
+    return SR_OK;
+}
+
 /* ---- publishing ---------------------------------------------------------------------- */
 
 static void publish(sr_bridge_t *b, const char *channel, int len)
@@ -137,6 +201,32 @@ static void set_state(sr_bridge_t *b, int8_t state, int64_t wall_us)
         return;
     b->state = state;
     publish_status(b, wall_us);
+}
+
+/* plan_request_t from b->request, with the latest state as received. */
+static void publish_request(sr_bridge_t *b, int64_t wall_us)
+{
+    srmsg_plan_request_t m;
+    memset(&m, 0, sizeof m);
+    m.utime = sr_clock_now_us(&b->clock);
+    m.epoch = b->request.epoch;
+    m.plan_seq = b->request.plan_seq;
+    m.status = b->request.status;
+    m.step = b->request.step;
+    m.link = b->request.link;
+    if (b->have_state)
+        m.state = rx_last_state;
+    publish(b, b->ch.plan_request, srmsg_plan_request_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
+    b->n_plan_request++;
+    b->wall_last_request_us = wall_us;
+}
+
+static void request_plan(sr_bridge_t *b, int32_t epoch, int32_t plan_seq, sr_status status,
+                         int32_t step, int32_t link, int64_t wall_us)
+{
+    b->request = (sr_bridge_plan_request_t){
+        .epoch = epoch, .plan_seq = plan_seq, .status = status, .step = step, .link = link};
+    publish_request(b, wall_us);
 }
 
 /* The refinement of a greedy or refined chain's action, just before its event. */
@@ -215,6 +305,10 @@ sr_status sr_bridge_init(sr_bridge_t *b, const char *suffix, sr_bridge_publish_f
         st = channel_name(b->ch.status, "SR_RT_STATUS", sfx);
     if (st == SR_OK)
         st = channel_name(b->ch.refine, "SR_REFINE", sfx);
+    if (st == SR_OK)
+        st = channel_name(b->ch.plan, "SR_PLAN", sfx);
+    if (st == SR_OK)
+        st = channel_name(b->ch.plan_request, "SR_PLAN_REQUEST", sfx);
     if (st != SR_OK)
         return st;
     b->publish = publish_fn;
@@ -234,10 +328,136 @@ sr_status sr_bridge_init(sr_bridge_t *b, const char *suffix, sr_bridge_publish_f
     b->n_state = b->n_chain = b->n_malformed = b->n_stale = b->n_publish_failed = 0;
     b->wall_last_state_us = wall_us;
     b->wall_last_stop_us = wall_us;
+    b->await_plan = false;
+    b->chain_from_plan = false;
+    b->plan_pending = false;
+    b->plan_err = (sr_plan_error_t){0, -1};
+    b->have_state = false;
+    b->last_state_running = false;
+    b->request = (sr_bridge_plan_request_t){
+        .epoch = -1, .plan_seq = -1, .status = SR_IDLE, .step = 0, .link = -1};
+    b->n_plan = b->n_plan_rejected = b->n_plan_duplicate = b->n_plan_request = 0;
+    b->wall_last_request_us = wall_us - SR_BRIDGE_PLAN_REQUEST_US;
     /* The first status goes out at the first sr_bridge_poll, after the application has
      * subscribed: LCM opens its receive socket on the first subscription, and a peer that
      * sees the status may send at once. */
     b->wall_last_status_us = wall_us - 1000000;
+    return SR_OK;
+}
+
+sr_status sr_bridge_set_await_plan(sr_bridge_t *b, bool on)
+{
+    if (b == NULL)
+        return SR_E_ARG;
+    b->await_plan = on;
+    return SR_OK;
+}
+
+/* A chain for states of this epoch: loaded (or a plan waiting for the epoch's first
+ * state), running or done. IDLE and FAILED have none. */
+static bool has_chain_for(const sr_bridge_t *b, int32_t epoch)
+{
+    if (epoch != b->chain_epoch)
+        return false;
+    return b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY
+        || b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING
+        || b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE
+        || b->state == SRMSG_RUNTIME_STATUS_T_STATE_DONE;
+}
+
+/* The one command for an accepted state: from the chain when one runs on its epoch, else
+ * zero (flagged FLAG_STOP in await-plan mode, with a plan request on the first such state
+ * of an epoch). */
+static void answer_state(sr_bridge_t *b, const sr_bridge_state_msg_t *m, int64_t wall_us)
+{
+    const bool ours = m->epoch == b->chain_epoch;
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY && ours)
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
+
+    sr_actions_cmd_t cmd = {0.0, 0.0};
+    bool failed = false;
+    b->last_state_running = false;
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING && ours) {
+        const sr_status es = sr_exec_step(&b->exec, &m->state, m->tick, &cmd);
+        if (es == SR_DONE) {
+            b->last_status = SR_OK;
+            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_DONE, wall_us);
+        } else if (SR_FAILED(es)) {
+            b->last_status = es;
+            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_FAILED, wall_us);
+            failed = true;
+        } else {
+            b->last_state_running = true;
+        }
+    }
+    const bool stop = b->await_plan && !has_chain_for(b, m->epoch);
+    publish_cmd(b, m->tick, m->epoch, &cmd, stop ? SRMSG_CMD_T_FLAG_STOP : 0);
+    if (failed && (b->chain_from_plan || b->await_plan))
+        /* A chain made from a plan failed: ask for a new one, naming the action. */
+        request_plan(b, m->epoch, b->chain_from_plan ? b->chain_seq : -1, b->last_status,
+                     b->exec.index + 1, -1, wall_us);
+    else if (stop && b->request.epoch != m->epoch)
+        request_plan(b, m->epoch, -1, SR_IDLE, 0, -1, wall_us); /* a new episode */
+}
+
+/* Instantiates and fills the chain of plan p from the measured state s (in rx_chain). */
+static sr_status make_chain(sr_bridge_t *b, const sr_plan_t *p, const sr_actions_state_t *s)
+{
+    sr_status st = sr_plan_instantiate(p, s, &b->rx_chain.chain, &b->plan_err);
+    if (st == SR_OK) {
+        st = sr_chain_fill(&b->rx_chain.chain, p->mode);
+        b->plan_err = (sr_plan_error_t){0, -1};
+    }
+    b->rx_chain.seq = p->seq;
+    b->rx_chain.epoch = p->epoch;
+    b->rx_chain.mode = p->mode;
+    return st;
+}
+
+/* A plan that does not instantiate: like an invalid chain, counted, whatever ran stops,
+ * IDLE; and a plan request at once saying why. */
+static void reject_plan(sr_bridge_t *b, const sr_plan_t *p, sr_status st, int64_t wall_us)
+{
+    const int32_t epoch = p->epoch, seq = p->seq; /* p may be b->pending */
+    b->n_malformed++;
+    b->n_plan_rejected++;
+    b->last_status = st;
+    sr_exec_abort(&b->exec);
+    b->chain_seq = -1;
+    b->chain_epoch = -1;
+    b->chain_from_plan = false;
+    b->plan_pending = false;
+    b->last_state_running = false;
+    sr_log_write(&b->log, SR_LOG_WARN, sr_status_str(st));
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_IDLE)
+        publish_status(b, wall_us);
+    set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_IDLE, wall_us);
+    request_plan(b, epoch, seq, st, b->plan_err.step, b->plan_err.link, wall_us);
+}
+
+/* Plan p's chain from state s, loaded: READY (the caller starts it). */
+static sr_status load_plan(sr_bridge_t *b, const sr_plan_t *p, const sr_actions_state_t *s,
+                           int64_t wall_us)
+{
+    sr_status st = make_chain(b, p, s);
+    if (st == SR_OK)
+        st = sr_exec_load(&b->exec, &b->rx_chain.chain);
+    if (st != SR_OK) {
+        reject_plan(b, p, st, wall_us);
+        return st;
+    }
+    b->n_plan++;
+    b->n_chain++;
+    b->chain_from_plan = true;
+    b->plan_pending = false;
+    b->chain_seq = p->seq;
+    b->chain_epoch = p->epoch;
+    b->last_status = SR_OK;
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY)
+        publish_status(b, wall_us); /* same state, new chain */
+    set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_READY, wall_us);
     return SR_OK;
 }
 
@@ -256,25 +476,14 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
     /* Plant time drives the core; a clock that went back (a new episode) restarts it. */
     if (sr_clock_manual_set(&b->plant_time, m.utime) != SR_OK)
         b->plant_time.now_us = m.utime;
+    b->last_state = m;
+    b->have_state = true;
+    rx_last_state = rx_state;
 
-    const bool ours = m.epoch == b->chain_epoch;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
-        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY && ours)
-        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
-
-    sr_actions_cmd_t cmd = {0.0, 0.0};
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING && ours) {
-        const sr_status es = sr_exec_step(&b->exec, &m.state, m.tick, &cmd);
-        if (es == SR_DONE) {
-            b->last_status = SR_OK;
-            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_DONE, wall_us);
-        } else if (SR_FAILED(es)) {
-            b->last_status = es;
-            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_FAILED, wall_us);
-        }
-    }
-    publish_cmd(b, m.tick, m.epoch, &cmd, 0);
+    /* A plan that came before any state of its epoch is made from this one. */
+    if (b->plan_pending && m.epoch == b->pending.epoch)
+        load_plan(b, &b->pending, &m.state, wall_us);
+    answer_state(b, &m, wall_us);
     return SR_OK;
 }
 
@@ -286,6 +495,8 @@ static sr_status handle_chain(sr_bridge_t *b, const void *buf, size_t len, int64
         sr_log_write(&b->log, SR_LOG_WARN, "bridge: chain dropped (does not decode)");
         return st;
     }
+    b->plan_pending = false;
+    b->chain_from_plan = false;
     if (st != SR_OK) {
         /* A real chain that is wrong: stop whatever ran, the planner wanted something else. */
         b->n_malformed++;
@@ -312,6 +523,57 @@ static sr_status handle_chain(sr_bridge_t *b, const void *buf, size_t len, int64
     return SR_OK;
 }
 
+/* A plan (docs/protocol.md): made into a chain from the latest state of its epoch and
+ * started on that state at once; before any state of its epoch it is checked now and made
+ * when that state comes. */
+static sr_status handle_plan(sr_bridge_t *b, const void *buf, size_t len, int64_t wall_us)
+{
+    const sr_status ds = sr_bridge_decode_plan(buf, len, &b->rx_plan);
+    if (ds != SR_OK) {
+        b->n_malformed++;
+        sr_log_write(&b->log, SR_LOG_WARN, "bridge: plan dropped (does not decode)");
+        return ds;
+    }
+    const sr_plan_t *p = &b->rx_plan;
+    /* The planner node answers a repeated request with the plan it sent already: that
+     * plan again must not restart the chain made from it. */
+    if (b->chain_from_plan && p->seq == b->chain_seq && p->epoch == b->chain_epoch &&
+        has_chain_for(b, p->epoch)) {
+        b->n_plan_duplicate++;
+        return SR_OK;
+    }
+    if (b->have_state && b->last_state.epoch == p->epoch) {
+        const bool answered = b->last_state_running;
+        const sr_status st = load_plan(b, p, &b->last_state.state, wall_us);
+        /* The latest state got a stop (or zero) while the plan was made: answer it again
+         * from the new chain, so a lock-stepped plant moves on. A state a running chain
+         * answered already is not answered twice: the new chain starts on the next. */
+        if (st == SR_OK && !answered)
+            answer_state(b, &b->last_state, wall_us);
+        return st;
+    }
+    /* No state of its epoch yet: check all but the measured start now, from a neutral
+     * state, so a bad plan is refused at once; make it when the epoch's first state
+     * comes. */
+    const sr_actions_state_t neutral = {0};
+    const sr_status st = make_chain(b, p, &neutral);
+    if (st != SR_OK) {
+        reject_plan(b, p, st, wall_us);
+        return st;
+    }
+    sr_exec_abort(&b->exec);
+    b->pending = *p;
+    b->plan_pending = true;
+    b->chain_from_plan = true;
+    b->chain_seq = p->seq;
+    b->chain_epoch = p->epoch;
+    b->last_status = SR_OK;
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY)
+        publish_status(b, wall_us);
+    set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_READY, wall_us);
+    return SR_OK;
+}
+
 sr_status sr_bridge_handle(sr_bridge_t *b, const char *channel, const void *buf, size_t len,
                            int64_t wall_us)
 {
@@ -321,6 +583,8 @@ sr_status sr_bridge_handle(sr_bridge_t *b, const char *channel, const void *buf,
         return handle_state(b, buf, len, wall_us);
     if (strcmp(channel, b->ch.chain) == 0)
         return handle_chain(b, buf, len, wall_us);
+    if (strcmp(channel, b->ch.plan) == 0)
+        return handle_plan(b, buf, len, wall_us);
     return SR_OK;
 }
 
@@ -343,6 +607,17 @@ sr_status sr_bridge_poll(sr_bridge_t *b, int64_t wall_us)
             publish_cmd(b, SRMSG_CMD_T_TICK_NONE, b->chain_epoch, &zero, SRMSG_CMD_T_FLAG_STOP);
             b->wall_last_stop_us = wall_us;
         }
+    }
+    /* Await-plan mode: ask again every SR_BRIDGE_PLAN_REQUEST_US while the latest state's
+     * epoch has no chain (a lock-stepped plant holds its tick meanwhile, so this is the
+     * only repeat the planner gets). */
+    if (b->await_plan && b->have_state && !has_chain_for(b, b->last_state.epoch) &&
+        wall_us - b->wall_last_request_us >= SR_BRIDGE_PLAN_REQUEST_US) {
+        if (b->request.epoch != b->last_state.epoch)
+            b->request = (sr_bridge_plan_request_t){.epoch = b->last_state.epoch,
+                                                    .plan_seq = -1, .status = SR_IDLE,
+                                                    .step = 0, .link = -1};
+        publish_request(b, wall_us);
     }
     /* 1 Hz, and sooner when messages were dropped (at most once a period, so a flood of
      * garbage is not echoed back as a flood of statuses). */

@@ -7,6 +7,8 @@
 #include "srmsg_chain_t.h"
 #include "srmsg_cmd_t.h"
 #include "srmsg_exec_event_t.h"
+#include "srmsg_plan_request_t.h"
+#include "srmsg_plan_t.h"
 #include "srmsg_refine_report_t.h"
 #include "srmsg_runtime_status_t.h"
 #include "srmsg_state_t.h"

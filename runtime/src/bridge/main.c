@@ -16,7 +16,8 @@
 static volatile sig_atomic_t quit;
 static sr_bridge_t bridge; /* ~40 kB (the refiner's workspace): static, not on the stack */
 
-/* The LCM instances: `bus` (--lcm) carries SR_CHAIN in and SR_EXEC, SR_RT_STATUS out;
+/* The LCM instances: `bus` (--lcm) carries SR_CHAIN and SR_PLAN in and SR_EXEC,
+ * SR_REFINE, SR_RT_STATUS, SR_PLAN_REQUEST out;
  * `state` receives SR_STATE and `cmd` only publishes SR_CMD (so LCM never opens a receive
  * socket for it). Either is `bus` when its URL is absent or the same. */
 typedef struct {
@@ -92,7 +93,8 @@ static void usage(FILE *f)
 {
     fprintf(f, "usage: sr_runtime [--lcm URL] [--lcm-state URL] [--lcm-cmd URL] [--suffix S]\n"
                "                  [--refine-strategy compass|ga] [--refine-evals N]\n"
-               "                  [--refine-deadline-us N] [--refine-seed N] [--quiet]\n"
+               "                  [--refine-deadline-us N] [--refine-seed N] [--await-plan]\n"
+               "                  [--quiet]\n"
                "  --lcm URL     LCM provider (default: LCM's default, udpm)\n"
                "  --lcm-state URL  receive SR_STATE there instead (default: --lcm)\n"
                "  --lcm-cmd URL    publish SR_CMD there instead (default: --lcm)\n"
@@ -101,14 +103,17 @@ static void usage(FILE *f)
                "  --refine-evals N   evaluation budget of one refinement (default 3000)\n"
                "  --refine-deadline-us N  wall-time bound of one refinement (default 5000)\n"
                "  --refine-seed N    the refiner's seed (default 1)\n"
+               "  --await-plan  no chain for a state's epoch: answer it with a stop and ask\n"
+               "                for a plan on SR_PLAN_REQUEST (at most every 0.5 s)\n"
                "  --quiet       no log output\n"
-               "Runs chains from SR_CHAIN against states on SR_STATE (docs/protocol.md).\n");
+               "Runs chains from SR_CHAIN, and plans from SR_PLAN made into chains through the\n"
+               "compiled binding tables, against states on SR_STATE (docs/protocol.md).\n");
 }
 
 int main(int argc, char **argv)
 {
     const char *url = NULL, *state_url = NULL, *cmd_url = NULL, *suffix = "";
-    int quiet = 0;
+    int quiet = 0, await_plan = 0;
     sr_refine_opts_t ropts;
     sr_refine_opts_default(&ropts);
     for (int i = 1; i < argc; ++i) {
@@ -145,6 +150,8 @@ int main(int argc, char **argv)
                 ropts.deadline_us = v;
             else
                 ropts.seed = (uint64_t)v;
+        } else if (strcmp(argv[i], "--await-plan") == 0) {
+            await_plan = 1;
         } else if (strcmp(argv[i], "--quiet") == 0) {
             quiet = 1;
         } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
@@ -179,6 +186,19 @@ int main(int argc, char **argv)
         destroy_lcms(&lcms);
         return 1;
     }
+    sr_bridge_set_await_plan(&bridge, await_plan != 0);
+    /* The generated binding tables (runtime/bindings/): each must validate, ids unique. */
+    for (int32_t i = 0; i < sr_plan_n_domains(); ++i) {
+        const sr_plan_domain_t *d = sr_plan_domain(i);
+        const sr_status ds = sr_plan_domain_validate(d);
+        if (ds != SR_OK || sr_plan_find_domain(d->id) != d) {
+            fprintf(stderr, "sr_runtime: binding table %d (%s): %s\n", (int)i,
+                    d != NULL && d->name != NULL ? d->name : "?",
+                    ds != SR_OK ? sr_status_str(ds) : "domain id used twice");
+            destroy_lcms(&lcms);
+            return 1;
+        }
+    }
     /* The generated action models (runtime/models/), for predictions and refinement. */
     static sr_model_registry_t models;
     static sr_clock_t wall;
@@ -196,12 +216,14 @@ int main(int argc, char **argv)
      * handler (liblcm 1.3.1 crashes); lcm_destroy drops them. */
     lcm_subscribe(lcms.state, bridge.ch.state, on_message, &bridge);
     lcm_subscribe(lcms.bus, bridge.ch.chain, on_message, &bridge);
+    lcm_subscribe(lcms.bus, bridge.ch.plan, on_message, &bridge);
     if (!quiet)
-        fprintf(stderr, "sr_runtime: listening on %s, %s\n", bridge.ch.state, bridge.ch.chain);
+        fprintf(stderr, "sr_runtime: listening on %s, %s, %s%s\n", bridge.ch.state,
+                bridge.ch.chain, bridge.ch.plan, await_plan ? " (awaiting a plan)" : "");
 
     /* Poll every instance something is subscribed on (not a publish-only cmd instance:
      * asking LCM for its fd would open a receive socket). When both are ready, the bus
-     * first (a chain before the states it runs on). */
+     * first (a chain or plan before the states it runs on). */
     lcm_t *in[2] = {lcms.bus, lcms.state};
     const int n_in = lcms.state == lcms.bus ? 1 : 2;
     struct pollfd pfd[2];

@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "sr/actions.h"
+#include "sr/reach.h"
 
 #define SR_PI 3.14159265358979323846
 
@@ -146,14 +147,32 @@ static double angle_into(double a, double lo, double hi)
     return d_lo <= d_hi ? lo : hi;
 }
 
-/* First parameter index at which value slot k is used, for its kind. */
-static int32_t first_use(const sr_chain_t *chain, int32_t k)
+/* First parameter index at which value slot k is used, for its kind, and the type of the
+ * action that uses it there. */
+static int32_t first_use(const sr_chain_t *chain, int32_t k, int32_t *type)
 {
     for (int32_t a = 0; a < chain->n_actions; ++a)
         for (int32_t i = 0; i < chain->actions[a].n_params; ++i)
-            if (chain->slot[a][i] == k)
+            if (chain->slot[a][i] == k) {
+                *type = chain->actions[a].type;
                 return i;
+            }
+    *type = 0;
     return -1;
+}
+
+static bool reach_velocity(int32_t index)
+{
+    return index == SR_REACH_P_V0_PAN || index == SR_REACH_P_V0_TILT
+        || index == SR_REACH_P_V1_PAN || index == SR_REACH_P_V1_TILT;
+}
+
+/* The default of a free value in [lo, hi] first used as parameter `index` of a `type`. */
+static double default_value(int32_t type, int32_t index, double lo, double hi)
+{
+    if (type == SR_ACTIONS_REACH) /* a velocity: the arm stops at the way-point */
+        return reach_velocity(index) ? fmin(fmax(0.0, lo), hi) : 0.5 * lo + 0.5 * hi;
+    return sr_actions_param_is_speed(index) ? hi : 0.5 * lo + 0.5 * hi;
 }
 
 static bool slot_free(const sr_chain_t *chain, int32_t a, int32_t i)
@@ -177,14 +196,20 @@ sr_status sr_chain_fill(sr_chain_t *chain, int32_t mode)
         return SR_E_MODE;
     chain->mode = mode;
 
-    /* Generic rule: a speed goes as fast as its range allows, anything else takes the
-     * middle. A range open on one side (only bound uses elsewhere cannot leave that) is
-     * impossible here: every free value has at least one finite range. */
+    /* Generic rule, by the first use of each value: a soccer speed goes as fast as its range
+     * allows, a reach velocity is 0 clamped into its range (the arm stops at its way-points:
+     * the paper's baseline), anything else takes the middle. A range open on one side (only
+     * bound uses elsewhere cannot leave that) is impossible here: every free value has at
+     * least one finite range. The middle is 0.5 lo + 0.5 hi, not 0.5 (lo + hi): the same
+     * bits (halving is exact), but no overflow to inf for a finite range near DBL_MAX
+     * (found by test/fuzz/fuzz_plan.c). */
     for (int32_t k = 0; k < chain->n_values; ++k) {
         sr_chain_value_t *v = &chain->values[k];
-        if (v->is_free)
-            v->value = sr_actions_param_is_speed(first_use(chain, k)) ? v->hi
-                                                                      : 0.5 * (v->lo + v->hi);
+        if (!v->is_free)
+            continue;
+        int32_t type;
+        const int32_t index = first_use(chain, k, &type);
+        v->value = default_value(type, index, v->lo, v->hi);
     }
     /* approachBall followed by dribbleBall: arrive heading from the ball to the dribble's
      * goal, the way the naive controller would line up for the push. */

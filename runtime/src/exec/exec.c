@@ -4,6 +4,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "shared.h"
+
 sr_status sr_exec_init(sr_exec_t *exec, const sr_config_t *cfg, const sr_clock_t *clock,
                        sr_exec_event_fn on_event, void *event_ctx, const sr_log_t *log)
 {
@@ -22,10 +24,7 @@ sr_status sr_exec_init(sr_exec_t *exec, const sr_config_t *cfg, const sr_clock_t
     exec->index = -1;
     exec->last_cmd = (sr_actions_cmd_t){0.0, 0.0};
     sr_chain_reset(&exec->chain);
-    exec->models = NULL;
-    exec->wall = NULL;
-    sr_refine_opts_default(&exec->refine_opts);
-    exec->refine_status = SR_OK;
+    sr_exec_refiner_init_(&exec->refiner);
     exec->predicted = -1.0;
     exec->initialised = true;
     return SR_OK;
@@ -36,18 +35,7 @@ sr_status sr_exec_set_models(sr_exec_t *exec, const sr_model_registry_t *models,
 {
     if (exec == NULL || !exec->initialised || (wall != NULL && wall->now == NULL))
         return SR_E_ARG;
-    sr_refine_opts_t o;
-    if (opts != NULL)
-        o = *opts;
-    else
-        sr_refine_opts_default(&o);
-    const sr_status st = sr_refine_opts_validate(&o);
-    if (st != SR_OK)
-        return st;
-    exec->models = models;
-    exec->refine_opts = o;
-    exec->wall = wall;
-    return SR_OK;
+    return sr_exec_refiner_set_(&exec->refiner, models, opts, wall);
 }
 
 sr_status sr_exec_load(sr_exec_t *exec, const sr_chain_t *chain)
@@ -56,6 +44,9 @@ sr_status sr_exec_load(sr_exec_t *exec, const sr_chain_t *chain)
         return SR_E_ARG;
     if (!exec->initialised || !chain->valid || !chain->filled)
         return SR_E_LIFECYCLE;
+    for (int32_t a = 0; a < chain->n_actions; ++a)
+        if (!sr_actions_type_soccer(chain->actions[a].type))
+            return SR_E_ACTION_TYPE;
     exec->chain = *chain;
     exec->state = SR_EXEC_LOADED;
     exec->last_status = SR_OK;
@@ -84,33 +75,6 @@ static bool state_finite(const sr_actions_state_t *s)
         && isfinite(s->omega) && isfinite(s->ball_x) && isfinite(s->ball_y);
 }
 
-/* Refines the chain's free values for the action about to start, from its measured start
- * (greedy and refined mode); a failure leaves the values as they were and is reported in
- * the action's event, never stops the robot. */
-static void refine(sr_exec_t *exec, int32_t index, const double start[SR_ACTIONS_N_START])
-{
-    exec->refine_result = (sr_refine_result_t){.evals = 0};
-    exec->refine_problem.n_vars = 0;
-    if (exec->chain.mode == SR_CHAIN_MODE_DEFAULT) {
-        exec->refine_status = SR_OK;
-        return;
-    }
-    if (exec->models == NULL) {
-        exec->refine_status = SR_E_NO_MODEL;
-        return;
-    }
-    exec->refine_status = sr_refine_chain(&exec->chain, index, start, exec->chain.mode,
-                                          exec->models, &exec->refine_opts, exec->wall,
-                                          &exec->refine_work, &exec->refine_problem,
-                                          &exec->refine_result);
-    if (exec->refine_status != SR_OK) {
-        /* Nothing was chosen: the report must not show a half-built problem. */
-        exec->refine_result = (sr_refine_result_t){.evals = 0};
-        exec->refine_problem.n_vars = 0;
-        sr_log_write(&exec->log, SR_LOG_WARN, sr_status_str(exec->refine_status));
-    }
-}
-
 static sr_status start_action(sr_exec_t *exec, int32_t index, const sr_actions_state_t *s,
                               int64_t tick, int64_t now_us, const sr_actions_cmd_t *prev)
 {
@@ -118,7 +82,7 @@ static sr_status start_action(sr_exec_t *exec, int32_t index, const sr_actions_s
     double start[SR_ACTIONS_N_START];
     sr_status st = sr_actions_start_params(act->type, s, start);
     if (st == SR_OK) {
-        refine(exec, index, start);
+        sr_exec_refiner_run_(&exec->refiner, &exec->chain, index, start, &exec->log);
         st = sr_chain_params(&exec->chain, index, exec->params);
     }
     if (st == SR_OK) {
@@ -126,11 +90,9 @@ static sr_status start_action(sr_exec_t *exec, int32_t index, const sr_actions_s
             exec->params[i] = start[i];
         st = sr_actions_start(&exec->ctl, &exec->cfg, act->type, exec->params, prev);
     }
-    exec->predicted = -1.0;
-    sr_model_result_t pr;
-    if (st == SR_OK && exec->models != NULL &&
-        sr_model_predict(exec->models, act->type, exec->params, act->n_params, &pr) == SR_OK)
-        exec->predicted = pr.duration;
+    exec->predicted = st == SR_OK ? sr_exec_refiner_predict_(&exec->refiner, act->type,
+                                                             exec->params, act->n_params)
+                                  : -1.0;
     exec->index = index;
     exec->start_tick = tick;
     exec->start_us = now_us;
@@ -139,38 +101,11 @@ static sr_status start_action(sr_exec_t *exec, int32_t index, const sr_actions_s
 
 static void emit(const sr_exec_t *exec, int64_t tick, int64_t now_us, sr_status status)
 {
-    if (exec->on_event == NULL)
-        return;
-    const sr_chain_action_t *act = &exec->chain.actions[exec->index];
-    sr_exec_event_t ev = {
-        .action_index = exec->index,
-        .n_actions = exec->chain.n_actions,
-        .action_type = act->type,
-        .name = sr_actions_name(act->type),
-        .n_params = act->n_params,
-        .predicted_duration = exec->predicted,
-        .executed_duration = (double)(tick - exec->start_tick) * exec->cfg.dt,
-        .start_tick = exec->start_tick,
-        .end_tick = tick,
-        .start_us = exec->start_us,
-        .end_us = now_us,
-        .status = status,
-        .refine_status = exec->refine_status,
-        .refine_n_vars = exec->refine_problem.n_vars,
-        .refine_evals = exec->refine_result.evals,
-        .refine_wall_us = exec->refine_result.wall_us,
-        .refine_deadline_hit = exec->refine_result.deadline_hit,
-        .refine_mode = exec->chain.mode,
-        .refine_strategy = exec->refine_opts.strategy,
-        .refine_cost_start = exec->refine_result.cost_x0,
-        .refine_cost = exec->refine_result.cost,
-    };
-    for (int32_t i = 0; i < act->n_params; ++i) {
-        ev.param_id[i] = act->params[i].id;
-        ev.is_free[i] = act->params[i].is_free;
-        ev.param[i] = exec->params[i];
-    }
-    exec->on_event(exec->event_ctx, &ev);
+    const sr_exec_action_view_t a = {
+        .chain = &exec->chain, .index = exec->index, .params = exec->params,
+        .predicted = exec->predicted, .dt = exec->cfg.dt, .start_tick = exec->start_tick,
+        .start_us = exec->start_us, .refiner = &exec->refiner};
+    sr_exec_emit_(exec->on_event, exec->event_ctx, &a, tick, now_us, status);
 }
 
 static sr_status finish(sr_exec_t *exec, sr_exec_state state, sr_status status,

@@ -121,11 +121,15 @@ const double sr_features_sign_of_[2] = {1.0, -1.0};
 
 int32_t sr_features_count(int32_t kind)
 {
+    if (kind == SR_FEATURES_REACH)
+        return SR_FEATURES_REACH_N;
     return sr_tf_lead_of(kind) >= 0.0 ? SR_FEATURES_P2P_N : 0;
 }
 
 int32_t sr_features_n_params(int32_t kind)
 {
+    if (kind == SR_FEATURES_REACH)
+        return SR_FEATURES_REACH_N_PARAMS;
     return sr_tf_lead_of(kind) >= 0.0 ? SR_FEATURES_P2P_N_PARAMS : 0;
 }
 
@@ -135,6 +139,7 @@ const char *sr_features_name(int32_t kind)
     case SR_FEATURES_POSE_TO_POSE: return "pose_to_pose";
     case SR_FEATURES_LEAD_POSE_50CM: return "lead_pose_50cm";
     case SR_FEATURES_LEAD_POSE_30CM: return "lead_pose_30cm";
+    case SR_FEATURES_REACH: return "reach";
     default: return "unknown";
     }
 }

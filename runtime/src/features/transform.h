@@ -191,6 +191,21 @@ static inline double sr_tf_lead_of(int32_t kind)
     }
 }
 
+/* The reach transform of sr/features.h; params finite (checked by the caller). The sign
+ * multiplications are exact, so mirrored motions give the same bits. */
+static inline void sr_tf_reach(const double *params, double out[SR_FEATURES_MAX])
+{
+    for (int j = 0; j < 2; ++j) {
+        const double d = params[4 + j] - params[j];
+        const double s = sr_features_sign_of_[d < 0.0];
+        out[SR_FEATURES_REACH_D_PAN + j] = s * d;
+        out[SR_FEATURES_REACH_U0_PAN + j] = s * params[2 + j];
+        out[SR_FEATURES_REACH_U1_PAN + j] = s * params[6 + j];
+    }
+    const double a = out[SR_FEATURES_REACH_D_PAN], b = out[SR_FEATURES_REACH_D_TILT];
+    out[SR_FEATURES_REACH_D_MAX] = a > b ? a : b;
+}
+
 /* sr_features_compute, inlined into the prediction path (sr/model.h). */
 static inline sr_status sr_tf_compute(int32_t kind, const double *params, int32_t n_params,
                                       double out[SR_FEATURES_MAX])
@@ -198,9 +213,10 @@ static inline sr_status sr_tf_compute(int32_t kind, const double *params, int32_
     if (params == NULL || out == NULL)
         return SR_E_ARG;
     const double lead = sr_tf_lead_of(kind);
-    if (lead < 0.0)
+    /* Not a pose kind (the soccer path): the branch that was there for unknown kinds. */
+    if (lead < 0.0 && kind != SR_FEATURES_REACH)
         return SR_E_ARG;
-    if (n_params != SR_FEATURES_P2P_N_PARAMS)
+    if (n_params != SR_FEATURES_P2P_N_PARAMS) /* = SR_FEATURES_REACH_N_PARAMS */
         return SR_E_PARAM_COUNT;
     /* p - p is 0 for a finite p and NaN for NaN or an infinity: one test for all eight,
      * instead of a compare and a branch each. */
@@ -209,6 +225,10 @@ static inline sr_status sr_tf_compute(int32_t kind, const double *params, int32_
         z += params[i] - params[i];
     if (z != 0.0)
         return SR_E_NOT_FINITE;
+    if (lead < 0.0) {
+        sr_tf_reach(params, out);
+        return SR_OK;
+    }
     /* A lead-pose kind: pose-to-pose towards the goal moved back by the lead along phig,
      * q = (xg - lead cos phig, yg - lead sin phig). One call site, so it inlines. */
     double qx = params[4], qy = params[5];

@@ -6,6 +6,9 @@
 #include <string.h>
 
 #include "sr/actions.h"
+#include "sr/reach.h"
+
+_Static_assert(SR_REACH_N_START == SR_ACTIONS_N_START, "the measured start of every action");
 
 /* ---- options and problems ------------------------------------------------------------ */
 
@@ -153,8 +156,9 @@ static double put_var(const run_t *r, int32_t v, double val)
 }
 
 /* Which terms use each variable, and which variables are periodic: a full turn of range
- * and only ever a heading (phi, phig) of a pose transform, whose features see the angle
- * through wraps and sin/cos alone (sr/features.h). */
+ * and only ever a heading (phi, phig) of a soccer action's pose transform, whose features
+ * see the angle through wraps and sin/cos alone (sr/features.h). Other actions' parameters
+ * (the arm's reach velocities) are never wrapped, whatever their range. */
 static void run_index(run_t *r)
 {
     const sr_refine_problem_t *p = r->p;
@@ -176,7 +180,7 @@ static void run_index(run_t *r)
                 r->var_terms[v] |= 1u << t;
                 ++r->var_n_terms[v];
             }
-            if (!pose || (i != SR_ACTIONS_P_PHI && i != SR_ACTIONS_P_PHIG))
+            if (!pose || !sr_actions_param_is_heading(term->model->action_type, i))
                 r->periodic[v] = false;
         }
     }
@@ -719,7 +723,8 @@ sr_status sr_refine_chain(sr_chain_t *chain, int32_t first, const double start[4
         return SR_E_CAPACITY;
 
     /* The measured start values, then the variables: the free values the terms use that
-     * are not measured, in order of first use. */
+     * are not measured, in order of first use. Every action type has its start in
+     * parameters 0..3 (soccer: x, y, phi, vtra; reach: q0, v0 of both joints). */
     bool measured[SR_MAX_VALUES] = {false};
     double measured_value[SR_MAX_VALUES];
     for (int32_t i = 0; i < SR_ACTIONS_N_START; ++i) {

@@ -1,0 +1,210 @@
+"""The manipulation domain: letters drawn by the 2-joint arm as chains of reach actions.
+
+A letter's way-points (seamless.letters, in joint space through the Eigen shim) become one
+chain of reach actions (sr/reach.h: q0, v0 | q1, v1 of both joints). The free parameters are
+the joint velocities at the interior way-points (the paper's). Their ranges come from the
+geometry, so that every choice is a feasible ramp (docs/arm.md):
+
+* a joint that keeps its direction through a way-point may pass it at a speed in
+  [0, min(v_max, sqrt(a d_in), sqrt(a d_out))] along that direction (d_in, d_out: the
+  joint's distances of the segments before and after; a ramp at acceleration a can then
+  reach and leave that speed, and even rest in between, within either segment);
+* a joint that reverses or stands still there must pass at 0 (bound);
+* the arm rests at the last way-point (bound 0).
+
+Modes: default fills every free velocity with 0, the paper's baseline (the arm stops at
+every way-point); greedy and refined are the runtime's refinement (chain_t.MODE_*).
+"""
+import math
+import time
+
+import numpy as np
+
+from . import letters
+from .paths import import_lcm_types
+
+# sr/reach.h (the runtime's defaults): the 8-parameter reach ramps at ACCEL and cruises at
+# V_CRUISE; velocities at most V_MAX.
+V_MAX = 1.5
+V_CRUISE = 1.2
+ACCEL = 4.0
+Q_LO, Q_HI = (-2.9, -1.4), (2.9, 1.4)
+ACTION_REACH = 4
+PARAM_NAMES = ("q_pan", "q_tilt", "v_pan", "v_tilt", "qg_pan", "qg_tilt", "vg_pan",
+               "vg_tilt")
+STOP_SPEED = 0.05        # [rad/s]: slower than this at a way-point counts as a stop
+MODES = {"default": 0, "greedy": 1, "refined": 2}
+
+
+def way_point_ranges(path):
+    """[(lo, hi) per joint] of the velocity at each way-point (the first and last: (0, 0))."""
+    out = [[(0.0, 0.0), (0.0, 0.0)]]
+    for k in range(1, len(path) - 1):
+        r = []
+        for j in range(2):
+            d_in = path[k][j] - path[k - 1][j]
+            d_out = path[k + 1][j] - path[k][j]
+            if d_in * d_out <= 0.0:
+                r.append((0.0, 0.0))
+                continue
+            top = min(V_MAX, math.sqrt(ACCEL * abs(d_in)), math.sqrt(ACCEL * abs(d_out)))
+            r.append((0.0, top) if d_in > 0 else (-top, 0.0))
+        out.append(r)
+    out.append([(0.0, 0.0), (0.0, 0.0)])
+    return out
+
+
+def _pid(w, i):
+    return 10 * w + i + 1      # way-point w's q pan, q tilt, v pan, v tilt: ids 10w+1..4
+
+
+def chain(path, seq=0, epoch=0, mode=0, velocities=None):
+    """The chain_t of a joint-space path. velocities: {way-point: (v pan, v tilt)} binds
+    those way-points' velocities (each inside its range), as babbling and tests do."""
+    sr = import_lcm_types()
+    if not 2 <= len(path) <= 9:
+        raise ValueError(f"a letter chain has 2 to 9 way-points, got {len(path)}")
+    ranges = way_point_ranges(path)
+    c = sr.chain_t()
+    c.seq, c.epoch, c.mode, c.n_actions = seq, epoch, mode, len(path) - 1
+    for k in range(len(path) - 1):
+        a = sr.action_t()
+        a.type = getattr(sr.action_t, "ACTION_REACH", ACTION_REACH)
+        a.n_params = 8
+        for side, w in ((0, k), (4, k + 1)):
+            for j in range(2):
+                i = side + j
+                a.param_id[i] = _pid(w, j)
+                a.is_free[i] = False
+                a.value[i] = a.lo[i] = a.hi[i] = float(path[w][j])
+                i = side + 2 + j
+                a.param_id[i] = _pid(w, 2 + j)
+                lo, hi = ranges[w][j]
+                if velocities is not None and w in velocities:
+                    v = float(velocities[w][j])
+                    if not lo <= v <= hi:
+                        raise ValueError(f"way-point {w} joint {j}: {v:g} outside "
+                                         f"[{lo:g}, {hi:g}]")
+                    a.is_free[i] = False
+                    a.value[i] = a.lo[i] = a.hi[i] = v
+                elif lo == hi:
+                    a.is_free[i] = False
+                    a.value[i] = a.lo[i] = a.hi[i] = lo
+                else:
+                    a.is_free[i] = True
+                    a.value[i], a.lo[i], a.hi[i] = 0.0, lo, hi
+        c.actions[k] = a
+    return c
+
+
+def reset_message(sr, q, qdot=(0.0, 0.0), seed=0):
+    m = sr.arm_ctrl_t()
+    m.op = sr.arm_ctrl_t.OP_RESET
+    m.seed = seed
+    m.q, m.qdot = list(map(float, q)), list(map(float, qdot))
+    return m
+
+
+def smoothness(states, events, dt=0.010):
+    """Stops at the interior way-points and the integrated squared jerk [rad^2/s^5] of the
+    executed motion (third differences of the measured joint angles)."""
+    q = np.array([s.q for s in states], dtype=float)
+    qd = np.array([s.qdot for s in states], dtype=float)
+    ticks = [s.tick for s in states]
+    stops = 0
+    for ev in events[:-1]:
+        if ev.end_tick in ticks:
+            if np.linalg.norm(qd[ticks.index(ev.end_tick)]) < STOP_SPEED:
+                stops += 1
+    jerk = 0.0
+    if len(q) >= 4:
+        j3 = np.diff(q, n=3, axis=0) / dt ** 3
+        jerk = float(np.sum(j3 ** 2) * dt)
+    return stops, jerk
+
+
+def run_letter(session, letter, mode="default", seq=None, velocities=None, centre=(0.0, 0.0)):
+    """Draw one letter; the episode's JSON object."""
+    from .runtime_lib import status_name
+    sr = session.sr
+    path = letters.joint_path(letter, centre=centre)
+    c = chain(path, mode=MODES[mode], velocities=velocities)
+    max_ticks = 3000
+    trace = session.run(c, reset_message(sr, path[0]), max_ticks, seq=seq)
+    evs = trace.events
+    ok = len(evs) == c.n_actions and all(e.status == 0 for e in evs) and not trace.timed_out
+    stops, jerk = smoothness(trace.states, evs)
+    free = {}
+    for e in evs:
+        for i in range(e.n_params):
+            if e.is_free[i] and i >= 4:
+                free[e.param_id[i]] = e.param[i]
+    reports = {r.action_index: r for r in trace.refinements}
+    return {
+        "letter": letter, "mode": mode, "success": ok,
+        "way_points": len(path),
+        "total_executed_duration": sum(e.executed_duration for e in evs),
+        "predicted_total_duration": (sum(e.predicted_duration for e in evs)
+                                     if evs and all(e.predicted_duration >= 0 for e in evs)
+                                     else None),
+        "stops": stops, "interior_way_points": len(path) - 2,
+        "squared_jerk": jerk,
+        "free_velocities": {str(k): v for k, v in sorted(free.items())},
+        "refinement_wall_time": sum(r.wall_us for r in trace.refinements) * 1e-6,
+        "refinement_status": sorted({status_name(r.status) for r in reports.values()}),
+        "actions": [{"index": e.action_index, "executed_duration": e.executed_duration,
+                     "predicted_duration": e.predicted_duration,
+                     "status": status_name(e.status)} for e in evs],
+        "joint_path": [list(s.q) for s in trace.states[::2]],
+        "wall_time": trace.wall_time,
+    }
+
+
+# ---------------------------------------------------------------- babbling
+
+def random_path(rng, n_points):
+    """Random way-points in the letters' part of joint space (a letter spans about 0.5 rad
+    around the centre; babbling covers twice that), each segment at least 0.02 rad long."""
+    pts = [tuple(rng.uniform(-0.5, 0.5, 2))]
+    while len(pts) < n_points:
+        p = tuple(np.clip(np.array(pts[-1]) + rng.uniform(-0.5, 0.5, 2), -0.6, 0.6))
+        if max(abs(p[0] - pts[-1][0]), abs(p[1] - pts[-1][1])) >= 0.02:
+            pts.append(p)
+    return pts
+
+
+def babble(n_rows, seed, log_path, progress=True):
+    """Execute random chains of reach actions with random feasible way-point velocities
+    until n_rows reach events are logged (every action of a chain is a row: its start is
+    the measured state, so later actions start moving). Returns a summary."""
+    from . import netns
+    from .session import Session
+    if not netns.inside():
+        raise RuntimeError("arm babbling opens LCM multicast sockets: run it inside a private "
+                           "network namespace (seamless.netns)")
+    import lcm
+    rng = np.random.default_rng(seed)
+    t0 = time.monotonic()
+    rows = failed = chains = 0
+    log = lcm.EventLog(str(log_path), "w", overwrite=True)
+    with Session(domain="arm") as s:
+        while rows < n_rows and chains < 4 * n_rows:
+            path = random_path(rng, 4)
+            ranges = way_point_ranges(path)
+            vel = {w: tuple(rng.uniform(lo, hi) for lo, hi in ranges[w])
+                   for w in range(1, len(path) - 1)}
+            c = chain(path, mode=0, velocities=vel)
+            trace = s.run(c, reset_message(s.sr, path[0], seed=int(rng.integers(1 << 31))),
+                          3000)
+            chains += 1
+            for data, ev in zip(trace.raw_events, trace.events):
+                log.write_event(int(time.time() * 1e6), s.channel("SR_EXEC"), data)
+                if ev.status == 0:
+                    rows += 1
+                else:
+                    failed += 1
+            if progress and chains % 50 == 0:
+                print(f"  arm babbling: {rows}/{n_rows} rows, {chains} chains", flush=True)
+    log.close()
+    return {"rows": rows, "failed_actions": failed, "chains": chains,
+            "wall_time_s": round(time.monotonic() - t0, 1), "jobs": 1}

@@ -1,0 +1,318 @@
+/* arm_exec: runs a chain of reaches without stopping between them, and holds the arm when
+ * there is nothing to run (sr/arm_exec.h). The parts that do not depend on the controller,
+ * the refinement, the prediction and the event, are sr_exec's own (exec/shared.h). */
+#include "sr/arm_exec.h"
+
+#include <math.h>
+#include <stddef.h>
+
+#include "../exec/shared.h"
+
+_Static_assert(SR_REACH_N_START == SR_ACTIONS_N_START, "start parameters 0..3");
+
+sr_status sr_arm_exec_config_default(sr_arm_exec_config_t *cfg)
+{
+    if (cfg == NULL)
+        return SR_E_ARG;
+    cfg->dt = SR_CONTROL_PERIOD_S;
+    cfg->action_time_limit = SR_ACTION_TIME_LIMIT_S;
+    return sr_reach_config_default(&cfg->reach);
+}
+
+sr_status sr_arm_exec_config_validate(const sr_arm_exec_config_t *cfg)
+{
+    if (cfg == NULL)
+        return SR_E_ARG;
+    if (!isfinite(cfg->dt) || !(cfg->dt > 0.0) || !isfinite(cfg->action_time_limit) ||
+        !(cfg->action_time_limit > 0.0) || sr_reach_config_validate(&cfg->reach) != SR_OK)
+        return SR_E_CONFIG;
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i)
+        if (2.0 * cfg->reach.tol_q < cfg->reach.v_max[i] * cfg->dt)
+            return SR_E_CONFIG;
+    return SR_OK;
+}
+
+sr_status sr_arm_exec_init(sr_arm_exec_t *exec, const sr_arm_exec_config_t *cfg,
+                           const sr_clock_t *clock, sr_exec_event_fn on_event, void *event_ctx,
+                           const sr_log_t *log)
+{
+    if (exec == NULL || cfg == NULL || clock == NULL || clock->now == NULL)
+        return SR_E_ARG;
+    const sr_status st = sr_arm_exec_config_validate(cfg);
+    if (st != SR_OK)
+        return st;
+    exec->cfg = *cfg;
+    exec->clock = clock;
+    exec->on_event = on_event;
+    exec->event_ctx = event_ctx;
+    exec->log = log != NULL ? *log : (sr_log_t){NULL, NULL};
+    exec->state = SR_EXEC_IDLE;
+    exec->last_status = SR_OK;
+    exec->index = -1;
+    exec->start_shift = 0.0;
+    exec->last_cmd = (sr_arm_exec_cmd_t){{0.0, 0.0}};
+    exec->hold_anchored = false;
+    sr_chain_reset(&exec->chain);
+    sr_exec_refiner_init_(&exec->refiner);
+    exec->predicted = -1.0;
+    exec->initialised = true;
+    return SR_OK;
+}
+
+sr_status sr_arm_exec_set_models(sr_arm_exec_t *exec, const sr_model_registry_t *models,
+                                 const sr_refine_opts_t *opts, const sr_clock_t *wall)
+{
+    if (exec == NULL || !exec->initialised || (wall != NULL && wall->now == NULL))
+        return SR_E_ARG;
+    return sr_exec_refiner_set_(&exec->refiner, models, opts, wall);
+}
+
+sr_status sr_arm_exec_load(sr_arm_exec_t *exec, const sr_chain_t *chain)
+{
+    if (exec == NULL || chain == NULL)
+        return SR_E_ARG;
+    if (!exec->initialised || !chain->valid || !chain->filled)
+        return SR_E_LIFECYCLE;
+    for (int32_t a = 0; a < chain->n_actions; ++a)
+        if (chain->actions[a].type != SR_ACTIONS_REACH)
+            return SR_E_ACTION_TYPE;
+    exec->chain = *chain;
+    exec->state = SR_EXEC_LOADED;
+    exec->last_status = SR_OK;
+    exec->index = -1;
+    sr_log_write(&exec->log, SR_LOG_INFO, "arm_exec: chain loaded");
+    return SR_OK;
+}
+
+sr_status sr_arm_exec_abort(sr_arm_exec_t *exec)
+{
+    if (exec == NULL || !exec->initialised)
+        return SR_E_ARG;
+    exec->state = SR_EXEC_IDLE;
+    exec->index = -1;
+    exec->hold_anchored = false;
+    return SR_OK;
+}
+
+sr_status sr_arm_exec_hold_reset(sr_arm_exec_t *exec)
+{
+    if (exec == NULL || !exec->initialised)
+        return SR_E_ARG;
+    exec->hold_anchored = false;
+    return SR_OK;
+}
+
+sr_exec_state sr_arm_exec_get_state(const sr_arm_exec_t *exec)
+{
+    return exec != NULL ? exec->state : SR_EXEC_IDLE;
+}
+
+static bool joints_finite(const sr_arm_exec_joints_t *s)
+{
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i)
+        if (!isfinite(s->q[i]) || !isfinite(s->qdot[i]))
+            return false;
+    return true;
+}
+
+/* The hold's command on s (anchored at s first when it is not). On an error *cmd is left
+ * as it was. */
+static sr_status hold_step(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s,
+                           sr_arm_exec_cmd_t *cmd)
+{
+    sr_status st = SR_OK;
+    if (!exec->hold_anchored) {
+        st = sr_reach_hold(&exec->hold, &exec->cfg.reach, s->q);
+        exec->hold_anchored = st == SR_OK;
+    }
+    sr_arm_exec_cmd_t out;
+    if (st == SR_OK)
+        st = sr_reach_step(&exec->hold, s->q, s->qdot, exec->cfg.dt, out.torque);
+    if (st == SR_OK) {
+        *cmd = out;
+        exec->last_cmd = out;
+    }
+    return st;
+}
+
+sr_status sr_arm_exec_hold(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s,
+                           sr_arm_exec_cmd_t *cmd)
+{
+    if (exec == NULL || s == NULL || cmd == NULL)
+        return SR_E_ARG;
+    if (!exec->initialised)
+        return SR_E_LIFECYCLE;
+    *cmd = exec->last_cmd;
+    if (!joints_finite(s))
+        return SR_E_NOT_FINITE;
+    return hold_step(exec, s, cmd);
+}
+
+/* The start velocity moved towards zero by `shift` times at most tol_v per joint. */
+static void shift_start(sr_reach_segment_t *seg, const double v0[SR_REACH_N_JOINTS],
+                        double tol_v, double shift)
+{
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i)
+        seg->v0[i] = v0[i] - shift * fmin(fmax(v0[i], -tol_v), tol_v);
+}
+
+static bool plans(const sr_reach_config_t *rc, const sr_reach_segment_t *seg)
+{
+    sr_reach_profile_t prof;
+    return sr_reach_profile_plan(rc, seg, &prof, NULL) == SR_OK;
+}
+
+/* Starts the reach of exec->params from the measured start; a start velocity that makes
+ * the ramp infeasible is shifted as sr/arm_exec.h says. */
+static sr_status start_reach(sr_arm_exec_t *exec)
+{
+    const sr_reach_config_t *rc = &exec->cfg.reach;
+    sr_reach_segment_t seg;
+    sr_status st = sr_reach_segment_from_params(rc, exec->params, &seg);
+    exec->start_shift = 0.0;
+    if (st == SR_OK)
+        st = sr_reach_start(&exec->ctl, rc, &seg);
+    if (st != SR_E_RAMP_INFEASIBLE)
+        return st;
+    const double v0[SR_REACH_N_JOINTS] = {seg.v0[0], seg.v0[1]};
+    shift_start(&seg, v0, rc->tol_v, 1.0);
+    if (!plans(rc, &seg))
+        return st; /* not a matter of the measurement */
+    double ok = 1.0, bad = 0.0; /* plans at ok, not at bad */
+    for (int k = 0; k < SR_ARM_EXEC_START_BISECT; ++k) {
+        const double mid = bad + 0.5 * (ok - bad);
+        shift_start(&seg, v0, rc->tol_v, mid);
+        if (plans(rc, &seg))
+            ok = mid;
+        else
+            bad = mid;
+    }
+    shift_start(&seg, v0, rc->tol_v, ok);
+    st = sr_reach_start(&exec->ctl, rc, &seg);
+    if (st == SR_OK) {
+        exec->start_shift = ok;
+        sr_log_write(&exec->log, SR_LOG_INFO, "arm_exec: start velocity shifted to plan");
+    }
+    return st;
+}
+
+/* Binds action `index`'s start from s, refines, and starts its reach. exec->params holds
+ * what it runs on (as far as it got) whatever the outcome. */
+static sr_status start_action(sr_arm_exec_t *exec, int32_t index, const sr_arm_exec_joints_t *s,
+                              int64_t tick, int64_t now_us)
+{
+    const sr_chain_action_t *act = &exec->chain.actions[index];
+    double start[SR_REACH_N_START];
+    sr_status st = sr_reach_start_params(s->q, s->qdot, start);
+    if (st == SR_OK) {
+        sr_exec_refiner_run_(&exec->refiner, &exec->chain, index, start, &exec->log);
+        st = sr_chain_params(&exec->chain, index, exec->params);
+    }
+    if (st == SR_OK) {
+        for (int32_t i = 0; i < SR_REACH_N_START; ++i)
+            exec->params[i] = start[i];
+        st = start_reach(exec);
+    }
+    exec->predicted = st == SR_OK ? sr_exec_refiner_predict_(&exec->refiner, act->type,
+                                                             exec->params, act->n_params)
+                                  : -1.0;
+    exec->index = index;
+    exec->start_tick = tick;
+    exec->start_us = now_us;
+    return st;
+}
+
+static void emit(const sr_arm_exec_t *exec, int64_t tick, int64_t now_us, sr_status status)
+{
+    const sr_exec_action_view_t a = {
+        .chain = &exec->chain, .index = exec->index, .params = exec->params,
+        .predicted = exec->predicted, .dt = exec->cfg.dt, .start_tick = exec->start_tick,
+        .start_us = exec->start_us, .refiner = &exec->refiner};
+    sr_exec_emit_(exec->on_event, exec->event_ctx, &a, tick, now_us, status);
+}
+
+/* The end of the chain or a failure: the hold begins where the arm is now. */
+static sr_status finish(sr_arm_exec_t *exec, sr_exec_state state, sr_status status,
+                        const sr_arm_exec_joints_t *s, sr_arm_exec_cmd_t *cmd)
+{
+    exec->state = state;
+    exec->last_status = status;
+    exec->hold_anchored = false;
+    sr_log_write(&exec->log, state == SR_EXEC_DONE ? SR_LOG_INFO : SR_LOG_ERROR,
+                 state == SR_EXEC_DONE ? "arm_exec: chain done, holding" : sr_status_str(status));
+    (void)hold_step(exec, s, cmd); /* s is finite and the config valid: it cannot fail */
+    return state == SR_EXEC_DONE ? SR_DONE : status;
+}
+
+/* A holding state's step: the hold's command, and `result`. */
+static sr_status held(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s, sr_arm_exec_cmd_t *cmd,
+                      sr_status result)
+{
+    const sr_status st = hold_step(exec, s, cmd);
+    return st == SR_OK ? result : st;
+}
+
+sr_status sr_arm_exec_step(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s, int64_t tick,
+                           sr_arm_exec_cmd_t *cmd)
+{
+    if (exec == NULL || s == NULL || cmd == NULL)
+        return SR_E_ARG;
+    if (!exec->initialised) {
+        *cmd = (sr_arm_exec_cmd_t){{0.0, 0.0}};
+        return SR_E_LIFECYCLE;
+    }
+    *cmd = exec->last_cmd;
+    if (!joints_finite(s))
+        return SR_E_NOT_FINITE;
+    switch (exec->state) {
+    case SR_EXEC_IDLE:
+        return held(exec, s, cmd, SR_IDLE);
+    case SR_EXEC_DONE:
+        return held(exec, s, cmd, SR_DONE);
+    case SR_EXEC_FAILED:
+        return held(exec, s, cmd, exec->last_status);
+    case SR_EXEC_LOADED:
+    case SR_EXEC_RUNNING:
+        break;
+    }
+
+    const int64_t now = sr_clock_now_us(exec->clock);
+    if (exec->state == SR_EXEC_LOADED) {
+        exec->state = SR_EXEC_RUNNING;
+        const sr_status st = start_action(exec, 0, s, tick, now);
+        if (st != SR_OK) {
+            emit(exec, tick, now, st);
+            return finish(exec, SR_EXEC_FAILED, st, s, cmd);
+        }
+    }
+    /* Each pass either returns or starts the next action: at most n_actions passes, so a
+     * chain whose post-conditions all hold already ends on this tick. */
+    for (int32_t pass = 0; pass <= exec->chain.n_actions; ++pass) {
+        sr_arm_exec_cmd_t out;
+        const sr_status st = sr_reach_step(&exec->ctl, s->q, s->qdot, exec->cfg.dt, out.torque);
+        if (st == SR_OK) {
+            const double limit_us = exec->cfg.action_time_limit * 1e6;
+            if ((double)(now - exec->start_us) > limit_us) {
+                emit(exec, tick, now, SR_E_TIMEOUT);
+                return finish(exec, SR_EXEC_FAILED, SR_E_TIMEOUT, s, cmd);
+            }
+            *cmd = out;
+            exec->last_cmd = out;
+            return SR_OK;
+        }
+        if (st != SR_DONE) {
+            emit(exec, tick, now, st);
+            return finish(exec, SR_EXEC_FAILED, st, s, cmd);
+        }
+        emit(exec, tick, now, SR_OK);
+        if (exec->index + 1 >= exec->chain.n_actions)
+            return finish(exec, SR_EXEC_DONE, SR_OK, s, cmd);
+        /* The next reach starts from the measured state: no stop in between. */
+        const sr_status st2 = start_action(exec, exec->index + 1, s, tick, now);
+        if (st2 != SR_OK) {
+            emit(exec, tick, now, st2);
+            return finish(exec, SR_EXEC_FAILED, st2, s, cmd);
+        }
+    }
+    return finish(exec, SR_EXEC_FAILED, SR_E_LIFECYCLE, s, cmd); /* unreachable by the bound */
+}

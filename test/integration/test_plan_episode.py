@@ -1,0 +1,84 @@
+"""End to end on the planning path, over udpm in a private namespace: the runtime
+(--await-plan) asks, the planner node (its own process, Fast Downward in a child) anchors
+the runtime's belief state and plans, the runtime instantiates the plan through its compiled
+binding table, refines and executes it on the simulator. And the bad plans: the runtime
+refuses them with a status code, keeps the robot stopped and asks again."""
+import json
+import math
+
+import pytest
+
+from seamless.paths import SCENARIOS
+
+HERE = __import__("pathlib").Path(__file__).resolve().parent
+
+
+@pytest.fixture(scope="module")
+def soccer_refined():
+    from conftest import run_cli
+    r = run_cli("episode", SCENARIOS / "plan" / "soccer_dribble.json", "--mode", "refined",
+                "--json")
+    assert r.returncode == 0, r.stderr + r.stdout
+    return json.loads(r.stdout)
+
+
+def test_soccer_plan_is_executed_and_refined(soccer_refined):
+    res = soccer_refined
+    assert res["success"], res
+    assert res["plan"]["steps"] == ["approachBall", "dribbleBall"]
+    assert [a["name"] for a in res["actions"]] == ["approachBall", "dribbleBall"]
+    free = {f["name"]: f for f in res["free_parameters"]}
+    assert set(free) == {"phig", "vtrag"}
+    assert free["vtrag"]["range"] == pytest.approx([0.0, 0.3])     # the binding table
+    assert free["phig"]["range"] == pytest.approx([-math.pi, math.pi])
+    assert 0.0 <= free["vtrag"]["value"] <= 0.3
+    a = res["actions"][0]
+    assert a["refinement"]["status"] == "SR_OK" and a["refinement"]["free_values"] == 2
+
+
+def test_latency_from_request_to_first_command_is_measured(soccer_refined):
+    p = soccer_refined["plan"]
+    assert p["requests"] >= 1
+    assert 0.0 < p["request_to_plan"] <= p["request_to_first_command"]
+    assert p["request_to_first_command"] < 10.0    # a bound, not a benchmark
+
+
+def test_planned_chain_matches_the_fixed_chain():
+    """The same scenario without "plan" runs soccer.chain(): the planned episode must bind
+    the same values (robot start, ball, goal) and leave the same parameters free."""
+    from conftest import run_cli
+    r = run_cli("episode", SCENARIOS / "soccer" / "paper_figure1.json", "--mode", "default",
+                "--json")
+    fixed = json.loads(r.stdout)
+    r = run_cli("episode", SCENARIOS / "plan" / "soccer_dribble.json", "--mode", "default",
+                "--json")
+    planned = json.loads(r.stdout)
+    assert planned["success"] and fixed["success"]
+    for f, p in zip(fixed["actions"], planned["actions"]):
+        assert f["name"] == p["name"]
+        for k in ("xg", "yg", "phig", "vtrag"):
+            assert p["params"][k] == pytest.approx(f["params"][k], abs=1e-9), k
+    assert [x["name"] for x in planned["free_parameters"]] == \
+        [x["name"] for x in fixed["free_parameters"]]
+
+
+def test_doors_plan_goes_round_the_locked_door():
+    from conftest import run_cli
+    r = run_cli("episode", SCENARIOS / "plan" / "doors_corridor.json", "--mode", "default",
+                "--json")
+    assert r.returncode == 0, r.stderr + r.stdout
+    res = json.loads(r.stdout)
+    assert res["plan"]["steps"] == ["goto", "goto", "goto"]
+    assert [a["name"] for a in res["actions"]] == ["goToPose"] * 3
+    assert res["success"] and res["robot_goal_error"] <= 0.30
+
+
+def test_bad_plans_are_refused_and_the_robot_stays_stopped():
+    from conftest import run_in_netns
+    r = run_in_netns(HERE / "bad_plans.py", timeout=180)
+    assert r.returncode == 0, r.stdout + r.stderr
+    report = json.loads(r.stdout)
+    for case, got in report["cases"].items():
+        assert got["status"] == got["expected"], (case, got)
+        assert got["moving_commands"] == 0, case       # stopped the whole time
+    assert report["good_plan_moves"], report
