@@ -362,8 +362,12 @@ def instantiate(b, symbols, steps, links, measured):
             else:
                 params.append(ChainParam(pid, True, 0.0, r.lo + coord, r.hi + coord))
         chain.append((op.action_type, params))
+    shared_by = {}
     for li, (prod, cons, rule_id, msg_ranges) in enumerate(links):
         if prod == 0:
+            if msg_ranges:
+                raise InstantiationError("SR_E_PLAN_LINK", f"link {li}: the initial state "
+                                         "has no end state to constrain", link=li)
             continue
         rule = b.links[rule_id]
         _, cargs = steps[cons - 1]
@@ -392,8 +396,12 @@ def instantiate(b, symbols, steps, links, measured):
                                          f"[{lo:g}, {hi:g}]", step=prod, link=li)
         cparams = chain[cons - 1][1]
         for pp, cp in rule.shared:
-            src = pparams[pp]
-            cparams[cp] = src   # one id, one object: later cuts apply to both
+            if (cons, cp) in shared_by:
+                raise InstantiationError("SR_E_PLAN_LINK", f"link {li}: step {cons}'s "
+                                         f"{PARAMS[cp]} is shared by link "
+                                         f"{shared_by[(cons, cp)]} already", step=cons, link=li)
+            shared_by[(cons, cp)] = li
+            cparams[cp] = pparams[pp]   # one id, one object: later cuts apply to both
     for k, (_, params) in enumerate(chain, start=1):
         for i, p in enumerate(params):
             if p.free is None:

@@ -277,3 +277,18 @@ def test_plan_cli_unsolvable_and_syntax_errors(tmp_path):
 def test_bindings_cli_check():
     r = _seamless("bindings", "--check")
     assert r.returncode == 0 and "check-bindings: ok" in r.stdout
+
+
+def test_ranges_on_the_initial_state_and_double_sharing_are_rejected():
+    res = _plan("doors", "corridor")
+    t = res.table
+    syms = [(t.kinds.index(res.problem.objects[n]), res.anchored.symbols[n])
+            for n in res.symbol_names]
+    measured = (-3.0, 2.0, 0.0, 0.0)
+    from_init = [(p, c, r, ((7, 0.0, 1.0),) if p == 0 else rs) for p, c, r, rs in res.msg_links]
+    with pytest.raises(bindings.InstantiationError) as e:
+        bindings.instantiate(t, syms, res.msg_steps, from_init, measured)
+    assert e.value.status == "SR_E_PLAN_LINK"
+    twice = list(res.msg_links) + [res.msg_links[1]]
+    with pytest.raises(bindings.InstantiationError, match="shared by link 1 already"):
+        bindings.instantiate(t, syms, res.msg_steps, twice, measured)
