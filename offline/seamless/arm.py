@@ -32,7 +32,11 @@ Q_LO, Q_HI = (-2.9, -1.4), (2.9, 1.4)
 ACTION_REACH = 4
 PARAM_NAMES = ("q_pan", "q_tilt", "v_pan", "v_tilt", "qg_pan", "qg_tilt", "vg_pan",
                "vg_tilt")
-STOP_SPEED = 0.05        # [rad/s]: slower than this at a way-point counts as a stop
+# A stop at a way-point: the joint-speed norm falls below STOP_SPEED within STOP_WINDOW
+# ticks of the hand-over (the reach's post-condition hands over within 0.1 rad/s of the
+# way-point velocity, so a "zero" hand-over happens while still creeping).
+STOP_SPEED = 0.2         # [rad/s], a sixth of the cruise speed
+STOP_WINDOW = 5          # [ticks], 50 ms
 MODES = {"default": 0, "greedy": 1, "refined": 2}
 
 
@@ -107,14 +111,19 @@ def reset_message(sr, q, qdot=(0.0, 0.0), seed=0):
 
 def smoothness(states, events, dt=0.010):
     """Stops at the interior way-points and the integrated squared jerk [rad^2/s^5] of the
-    executed motion (third differences of the measured joint angles)."""
+    executed motion (third differences of the measured joint angles), up to the chain's
+    end (the plant holds on until the pause, a number of ticks the machine's load sets)."""
+    if events:
+        states = [s for s in states if s.tick <= events[-1].end_tick]
     q = np.array([s.q for s in states], dtype=float)
     qd = np.array([s.qdot for s in states], dtype=float)
     ticks = [s.tick for s in states]
     stops = 0
+    speed = np.linalg.norm(qd, axis=1) if len(qd) else qd
     for ev in events[:-1]:
         if ev.end_tick in ticks:
-            if np.linalg.norm(qd[ticks.index(ev.end_tick)]) < STOP_SPEED:
+            k = ticks.index(ev.end_tick)
+            if speed[max(0, k - STOP_WINDOW):k + STOP_WINDOW + 1].min() < STOP_SPEED:
                 stops += 1
     jerk = 0.0
     if len(q) >= 4:
@@ -136,8 +145,9 @@ def run_letter(session, letter, mode="default", seq=None, velocities=None, centr
     stops, jerk = smoothness(trace.states, evs)
     free = {}
     for e in evs:
+        is_free = list(e.is_free)   # lcm-gen's Python decodes boolean arrays as a map
         for i in range(e.n_params):
-            if e.is_free[i] and i >= 4:
+            if is_free[i] and i >= 4:
                 free[e.param_id[i]] = e.param[i]
     reports = {r.action_index: r for r in trace.refinements}
     return {
@@ -155,7 +165,8 @@ def run_letter(session, letter, mode="default", seq=None, velocities=None, centr
         "actions": [{"index": e.action_index, "executed_duration": e.executed_duration,
                      "predicted_duration": e.predicted_duration,
                      "status": status_name(e.status)} for e in evs],
-        "joint_path": [list(s.q) for s in trace.states[::2]],
+        "joint_path": [list(s.q) for s in trace.states[::2]
+                       if not evs or s.tick <= evs[-1].end_tick],
         "wall_time": trace.wall_time,
     }
 
@@ -206,5 +217,92 @@ def babble(n_rows, seed, log_path, progress=True):
             if progress and chains % 50 == 0:
                 print(f"  arm babbling: {rows}/{n_rows} rows, {chains} chains", flush=True)
     log.close()
-    return {"rows": rows, "failed_actions": failed, "chains": chains,
+    return {"action": "reach", "rows": rows, "failed": failed, "episodes": chains,
             "wall_time_s": round(time.monotonic() - t0, 1), "jobs": 1}
+
+
+# ---------------------------------------------------------------- the experiment
+
+def experiment(out_dir, letters_=None, json_out=False, figures=True, progress=True):
+    """Table II, manipulation: every letter drawn in the three modes; paired tests of
+    refined against the paper's baseline (zero velocities, default) and against greedy;
+    the smoothness figures; Figure 6 as a PNG. Returns the result object."""
+    import json
+    from pathlib import Path
+
+    from .experiment import paired_stats
+    from .session import Session
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    names = list(letters_ or sorted(letters.FONT))
+    runs = {m: [] for m in MODES}
+    t0 = time.monotonic()
+    with Session(domain="arm") as s:
+        for i, letter in enumerate(names):
+            for mode in MODES:
+                runs[mode].append(run_letter(s, letter, mode))
+            if progress:
+                d, r = runs["default"][-1], runs["refined"][-1]
+                print(f"  {letter}: default {d['total_executed_duration']:.2f} s, "
+                      f"refined {r['total_executed_duration']:.2f} s "
+                      f"({i + 1}/{len(names)})", flush=True)
+    ok = [k for k in range(len(names)) if all(runs[m][k]["success"] for m in MODES)]
+
+    def times(mode):
+        return [runs[mode][k]["total_executed_duration"] for k in ok]
+
+    def smooth(mode):
+        rs = [runs[mode][k] for k in ok]
+        return {"stops": int(sum(r["stops"] for r in rs)),
+                "interior_way_points": int(sum(r["interior_way_points"] for r in rs)),
+                "mean_squared_jerk": float(np.mean([r["squared_jerk"] for r in rs]))
+                if rs else None,
+                "median_squared_jerk": float(np.median([r["squared_jerk"] for r in rs]))
+                if rs else None}
+    result = {
+        "domain": "arm", "letters": names, "n_letters": len(names), "n_succeeded": len(ok),
+        "failed": {m: [names[k] for k in range(len(names)) if not runs[m][k]["success"]]
+                   for m in MODES},
+        "refined_vs_default": paired_stats(times("default"), times("refined")),
+        "refined_vs_greedy": paired_stats(times("greedy"), times("refined")),
+        "greedy_vs_default": paired_stats(times("default"), times("greedy")),
+        "smoothness": {m: smooth(m) for m in MODES},
+        "paper": {"n": 4, "improvement": 0.057, "p": 0.08},
+        "wall_time_s": round(time.monotonic() - t0, 1),
+        "runs": runs,
+    }
+    (out_dir / "result.json").write_text(json.dumps(result, indent=1) + "\n")
+    if figures:
+        figure6(out_dir / "figure6.png", runs, names)
+    return result
+
+
+def figure6(path, runs, names):
+    """The paper's Figure 6: joint-space paths without (default) and with refinement."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    cols = 7
+    rows = int(math.ceil(len(names) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(2.2 * cols, 2.2 * rows), squeeze=False)
+    for k, letter in enumerate(names):
+        ax = axes[k // cols][k % cols]
+        wp = np.array(letters.joint_path(letter))
+        for mode, style in (("default", dict(color="tab:green", ls="--", lw=1.2)),
+                            ("refined", dict(color="tab:blue", ls="-", lw=1.4))):
+            q = np.array(runs[mode][k]["joint_path"])
+            if len(q):
+                ax.plot(q[:, 0], q[:, 1], **style)
+        ax.plot(wp[:, 0], wp[:, 1], "k.", ms=5)
+        d = runs["default"][k]["total_executed_duration"]
+        r = runs["refined"][k]["total_executed_duration"]
+        ax.set_title(f"{letter}: {d:.2f} s -> {r:.2f} s", fontsize=9)
+        ax.set_aspect("equal")
+        ax.tick_params(labelsize=6)
+    for k in range(len(names), rows * cols):
+        axes[k // cols][k % cols].axis("off")
+    fig.suptitle("Joint-space paths (pan, tilt [rad]): zero velocities at the way-points "
+                 "(green, dashed) and refined (blue)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

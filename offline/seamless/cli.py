@@ -71,7 +71,7 @@ def _cmd_babble_all(args):
     again = netns.reexec_inside()
     if again is not None:
         return again
-    for s in models.babble_all(jobs=args.jobs):
+    for s in models.babble_all(jobs=args.jobs, only=args.action):
         print(f"{s['action']}: {s['episodes']} episodes in {s['wall_time_s']:.1f} s wall "
               f"({s['jobs']} simulators), {s['rows']} rows, {s['failed']} failed -> {s['log']}")
     return 0
@@ -107,8 +107,41 @@ def _cmd_models(args):
     return 0
 
 
+def _arm_report(res):
+    lines = [f"Table II, manipulation (simulated PowerCube-like arm): {res['n_succeeded']} of "
+             f"{res['n_letters']} letters drawn in every mode"]
+    for key, label in (("refined_vs_default", "refined vs zero velocities (paper's baseline)"),
+                       ("refined_vs_greedy", "refined vs greedy"),
+                       ("greedy_vs_default", "greedy vs zero velocities")):
+        st = res[key]
+        if st["n"] == 0:
+            continue
+        lines.append(f"  {label:<46} {st['mean_base']:.3f} s -> {st['mean_new']:.3f} s: "
+                     f"{st['mean_improvement'] * 100:5.1f} % per letter, "
+                     f"{st['improvement_of_means'] * 100:5.1f} % of the means, "
+                     f"p = {st['p_ttest']:.2g} (Wilcoxon {st['p_wilcoxon']:.2g})")
+    for m, sm in res["smoothness"].items():
+        lines.append(f"  {m:<8} stops at way-points {sm['stops']}/{sm['interior_way_points']}, "
+                     f"integrated squared jerk median {sm['median_squared_jerk']:.3g} "
+                     "rad^2/s^5")
+    lines.append("  paper: 4 letters, 5.7 %, p = 0.08")
+    return "\n".join(lines)
+
+
 def _cmd_experiment(args):
     from . import experiment
+    if args.domain == "arm":
+        from . import arm
+        again = netns.reexec_inside()
+        if again is not None:
+            return again
+        res = arm.experiment(args.out or "build/experiment/arm", json_out=args.json,
+                             figures=not args.no_figures, progress=not args.json)
+        if args.json:
+            print(json.dumps({k: v for k, v in res.items() if k != "runs"}, indent=2))
+        else:
+            print(_arm_report(res))
+        return 0
     try:
         speeds = tuple(float(v) for v in args.oracle_speeds.split(",")) \
             if args.oracle_speeds else experiment.ORACLE_SPEEDS
@@ -235,6 +268,8 @@ def _parser():
     ba = verbs.add_parser("babble-all", help="babble every shipped model's action into "
                           "runtime/models/data/ (make models)")
     ba.add_argument("--jobs", type=int, help="parallel simulator instances (default: cores)")
+    ba.add_argument("--action", action="append", help="only this action (repeatable; the "
+                    "other logs stay as they are)")
     ba.set_defaults(func=_cmd_babble_all)
 
     t = verbs.add_parser("train", help="train the shipped models from their logs and "
@@ -268,7 +303,9 @@ def _parser():
 
     x = verbs.add_parser("experiment", help="Table II: greedy against refined (and default) "
                          "on random scenarios, an oracle, Figures 1 and 3")
-    x.add_argument("--domain", choices=["soccer"], default="soccer")
+    x.add_argument("--domain", choices=["soccer", "arm"], default="soccer",
+                   help="soccer: random scenarios; arm: every letter of the stroke font "
+                   "(A-Z), zero velocities at the way-points against refinement")
     x.add_argument("--episodes", type=int, default=100, help="random scenarios (default 100)")
     x.add_argument("--seed", type=int, default=1, help="seed of the scenario generator")
     x.add_argument("--out", help="output directory (default build/experiment/PROFILE): "

@@ -36,6 +36,7 @@ class Babbling:
 SHIPPED = (
     Babbling("soccer", "approachBall", 750, 1),
     Babbling("soccer", "dribbleBall", 750, 2),
+    Babbling("arm", "reach", 1100, 3),
 )
 
 # The paper's Table I (Stulp et al. 2007): n, data-gathering time, test MAE [s].
@@ -44,14 +45,21 @@ PAPER_TABLE_I = {
                      "gathering": "1:18 h", "mae_s": 0.21},
     "dribbleBall": {"robot": "Pioneer I (simulated)", "n": 750, "gathering": "1:32 h",
                     "mae_s": 0.29},
+    "reach": {"robot": "PowerCube", "n": 1100, "gathering": "0:53 h", "mae_s": 0.21},
 }
 
 
-def babble_all(jobs=None, progress=True):
+def babble_all(jobs=None, progress=True, only=None):
     from . import babble
     out = []
     for b in SHIPPED:
-        s = babble.run(b.action, b.n, b.seed, b.log, jobs=jobs, progress=progress)
+        if only and b.action not in only:
+            continue
+        if b.domain == "arm":
+            from . import arm
+            s = arm.babble(b.n, b.seed, b.log, progress=progress)
+        else:
+            s = babble.run(b.action, b.n, b.seed, b.log, jobs=jobs, progress=progress)
         s.update({"domain": b.domain, "n_requested": b.n, "seed": b.seed,
                   "log": b.log.relative_to(ROOT).as_posix()})
         b.summary.write_text(json.dumps(s, indent=2, sort_keys=True) + "\n")

@@ -14,6 +14,7 @@
 
 #include <cmocka.h>
 
+#include "arm_plant.h"
 #include "exec_test.h"
 #include "sr/arm_exec.h"
 #include "sr/sr.h"
@@ -23,41 +24,11 @@
 #define PAN SR_REACH_PAN
 #define TILT SR_REACH_TILT
 
-/* ---- the plant ------------------------------------------------------------------------ */
+/* ---- the plant (arm_plant.h) ---------------------------------------------------------- */
 
-/* The test's arm, written from the physics (as test_reach.c's, which it does not share so
- * that the executor is checked against a plant of its own): pan inertia a + b cos^2(tilt)
- * with the velocity-product torques of its change, tilt inertia, viscous friction, gravity
- * on the tilt, torques clipped by the servo; each command held for the 10 ms period,
- * integrated in 1 ms steps (semi-implicit Euler). */
-typedef struct {
-    double q[2], qd[2];
-    double j_pan, j_pan_link, j_tilt, b, mgc, tmax;
-} arm_t;
-
-static arm_t arm_at(double pan, double tilt)
+static void arm_apply(arm_t *a, const sr_arm_exec_cmd_t *cmd)
 {
-    return (arm_t){.q = {pan, tilt}, .j_pan = 0.0045, .j_pan_link = 0.5735, .j_tilt = 0.575,
-                   .b = 0.5, .mgc = 11.0, .tmax = 20.0};
-}
-
-static void arm_step(arm_t *a, const sr_arm_exec_cmd_t *cmd)
-{
-    double tau[2];
-    for (int i = 0; i < 2; ++i)
-        tau[i] = fmax(-a->tmax, fmin(a->tmax, cmd->torque[i]));
-    const double h = DT / 10;
-    for (int k = 0; k < 10; ++k) {
-        const double c = cos(a->q[1]), s = sin(a->q[1]);
-        const double j1 = a->j_pan + a->j_pan_link * c * c, dj1 = -2 * a->j_pan_link * s * c;
-        const double acc0 = (tau[0] - a->b * a->qd[0] - dj1 * a->qd[0] * a->qd[1]) / j1;
-        const double acc1 =
-            (tau[1] - a->b * a->qd[1] + 0.5 * dj1 * a->qd[0] * a->qd[0] - a->mgc * c) / a->j_tilt;
-        a->qd[0] += acc0 * h;
-        a->qd[1] += acc1 * h;
-        a->q[0] += a->qd[0] * h;
-        a->q[1] += a->qd[1] * h;
-    }
+    arm_step(a, cmd->torque);
 }
 
 static sr_arm_exec_joints_t joints(const arm_t *a)
@@ -144,7 +115,7 @@ static void run_ticks(arm_t *arm, run_t *out, int k0, int n, bool stop)
             assert_true(fabs(cmd.torque[i]) <= SR_REACH_TORQUE_MAX);
         }
         out->n_ticks = k + 1;
-        arm_step(arm, &cmd);
+        arm_apply(arm, &cmd);
         if (out->status != SR_OK && out->end_tick < 0)
             out->end_tick = k;
         if (stop && out->status != SR_OK)
@@ -293,7 +264,7 @@ static void test_hold_after_the_end(void **state)
     arm_t alone = arm;
     const sr_arm_exec_cmd_t zero = {{0.0, 0.0}};
     for (int k = 0; k < 50; ++k)
-        arm_step(&alone, &zero);
+        arm_apply(&alone, &zero);
     assert_true(alone.q[TILT] < arm.q[TILT] - 0.2);
 }
 
@@ -664,6 +635,38 @@ static void test_default_fill(void **state)
     assert_int_equal(sr_chain_validate(&c), SR_E_PARAM_COUNT);
 }
 
+/* sr_reach_hold on its own: always a command (never SR_DONE, never a timeout, the time
+ * stays 0), the reference clamped into the joint limits, NaN refused. */
+static void test_reach_hold(void **state)
+{
+    (void)state;
+    sr_reach_config_t rc;
+    sr_reach_config_default(&rc);
+    sr_reach_t h;
+    const double q_ref[2] = {0.3, 0.2};
+    assert_int_equal(sr_reach_hold(&h, &rc, q_ref), SR_OK);
+    arm_t arm = arm_at(0.3, 0.2);
+    for (int k = 0; k < 3000; ++k) { /* 30 s: far beyond any overrun */
+        sr_arm_exec_cmd_t cmd;
+        assert_int_equal(sr_reach_step(&h, arm.q, arm.qd, DT, cmd.torque), SR_OK);
+        arm_apply(&arm, &cmd);
+    }
+    assert_true(h.t == 0.0 && h.holding);
+    assert_true(fabs(arm.q[0] - 0.3) < 1e-3 && fabs(arm.q[1] - 0.2) < 1e-3);
+    const double beyond[2] = {3.5, -2.0};
+    assert_int_equal(sr_reach_hold(&h, &rc, beyond), SR_OK);
+    assert_true(h.prof.joint[PAN].p1 == SR_REACH_PAN_HI && h.prof.joint[TILT].p1 == SR_REACH_TILT_LO);
+    const double nan_ref[2] = {NAN, 0.0};
+    assert_int_equal(sr_reach_hold(&h, &rc, nan_ref), SR_E_NOT_FINITE);
+    assert_false(h.started || h.holding);
+    assert_int_equal(sr_reach_hold(NULL, &rc, q_ref), SR_E_ARG);
+    /* a start after a hold is a reach again */
+    const sr_reach_segment_t seg = {.q0 = {0.3, 0.2}, .q1 = {0.5, 0.2}, .vc = {1.2, 1.2},
+                                    .a = {4.0, 4.0}};
+    assert_int_equal(sr_reach_start(&h, &rc, &seg), SR_OK);
+    assert_false(h.holding);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -680,6 +683,7 @@ int main(void)
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_lifecycle),
         cmocka_unit_test(test_default_fill),
+        cmocka_unit_test(test_reach_hold),
     };
     return cmocka_run_group_tests_name("arm_exec", tests, NULL, NULL);
 }

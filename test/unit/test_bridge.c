@@ -2,7 +2,8 @@
  * docs/protocol.md through a fake transport (no sockets): epochs, one command per state,
  * events, malformed input, stale inputs; plans (SR_PLAN) and await-plan mode: stop answers,
  * plan requests and their rate limit, rejected plans, a plan before its epoch's first
- * state, a failed chain asking for a new plan. */
+ * state, a failed chain asking for a new plan; the arm's domain (sr_runtime --domain arm):
+ * its channels and types, the hold, a chain of reaches in closed loop, stale inputs. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -14,6 +15,7 @@
 
 #include "../../runtime/bindings/sr_bindings.h"
 #include "../../runtime/src/bridge/lcm_msgs.h"
+#include "arm_plant.h"
 #include "plant.h"
 #include "sr/bridge.h"
 
@@ -708,6 +710,282 @@ static void test_failed_plan_chain_asks_again(void **state)
     }
 }
 
+/* ---- the arm (sr_runtime --domain arm) ------------------------------------------------- */
+
+static int encode_arm_state(const srmsg_arm_state_t *m)
+{
+    return srmsg_arm_state_t_encode(buf, 0, sizeof buf, m);
+}
+
+static srmsg_arm_state_t an_arm_state(int64_t tick, int32_t epoch, const arm_t *a)
+{
+    srmsg_arm_state_t m = {.utime = tick * 10000, .tick = tick, .epoch = epoch,
+                           .tool = {0.6, 0.0, 0.0}};
+    for (int i = 0; i < 2; ++i) {
+        m.q[i] = a->q[i];
+        m.qdot[i] = a->qd[i];
+    }
+    return m;
+}
+
+static void test_decode_arm_state(void **state)
+{
+    (void)state;
+    const arm_t a = arm_at(0.3, -0.2);
+    const srmsg_arm_state_t m = an_arm_state(4, 6, &a);
+    const int n = encode_arm_state(&m);
+    assert_true(n > 0);
+    sr_bridge_arm_state_msg_t out;
+    assert_int_equal(sr_bridge_decode_arm_state(buf, (size_t)n, &out), SR_OK);
+    assert_true(out.tick == 4 && out.epoch == 6 && out.utime == 40000);
+    assert_true(out.joints.q[0] == 0.3 && out.joints.q[1] == -0.2 && out.joints.qdot[1] == 0.0);
+    for (int len = 0; len < n; ++len)
+        assert_int_equal(sr_bridge_decode_arm_state(buf, (size_t)len, &out), SR_E_DECODE);
+    assert_int_equal(sr_bridge_decode_arm_state(buf, (size_t)n + 1, &out), SR_E_DECODE);
+    uint32_t x = 54321; /* garbage: a fixed pseudo-random fill */
+    for (int trial = 0; trial < 200; ++trial) {
+        for (int i = 0; i < n; ++i) {
+            x = x * 1664525u + 1013904223u;
+            buf[i] = (uint8_t)(x >> 24);
+        }
+        assert_int_equal(sr_bridge_decode_arm_state(buf, (size_t)n, &out), SR_E_DECODE);
+    }
+    /* The soccer state on the arm's channel is another type. */
+    const srmsg_state_t soccer = a_state(4, 6);
+    assert_int_equal(sr_bridge_decode_arm_state(buf, (size_t)encode_state(&soccer), &out),
+                     SR_E_DECODE);
+    /* NaN or inf in any field. */
+    for (int f = 0; f < 9; ++f) {
+        srmsg_arm_state_t bad = m;
+        double *fields[9] = {&bad.q[0], &bad.q[1], &bad.qdot[0], &bad.qdot[1], &bad.torque[0],
+                             &bad.torque[1], &bad.tool[0], &bad.tool[1], &bad.tool[2]};
+        *fields[f] = f % 2 ? NAN : -INFINITY;
+        assert_int_equal(sr_bridge_decode_arm_state(buf, (size_t)encode_arm_state(&bad), &out),
+                         SR_E_NOT_FINITE);
+    }
+    assert_int_equal(sr_bridge_decode_arm_state(NULL, 10, &out), SR_E_DECODE);
+}
+
+typedef struct {
+    int n_cmd, n_status, n_exec, n_stop;
+    srmsg_arm_cmd_t cmd;
+    srmsg_runtime_status_t status;
+    srmsg_exec_event_t exec[4];
+} arm_sink_t;
+
+static int arm_sink_publish(void *ctx, const char *channel, const void *data, size_t len)
+{
+    arm_sink_t *s = ctx;
+    if (strcmp(channel, "SR_CMD_ARM_t1") == 0) {
+        assert_int_equal(srmsg_arm_cmd_t_decode(data, 0, (int)len, &s->cmd), (int)len);
+        s->n_cmd++;
+        s->n_stop += (s->cmd.flags & SRMSG_ARM_CMD_T_FLAG_STOP) != 0;
+    } else if (strcmp(channel, "SR_RT_STATUS_ARM_t1") == 0) {
+        assert_int_equal(srmsg_runtime_status_t_decode(data, 0, (int)len, &s->status), (int)len);
+        s->n_status++;
+    } else if (strcmp(channel, "SR_EXEC_ARM_t1") == 0) {
+        assert_true(s->n_exec < 4);
+        srmsg_exec_event_t *e = &s->exec[s->n_exec++];
+        assert_int_equal(srmsg_exec_event_t_decode(data, 0, (int)len, e), (int)len);
+    } else {
+        fail_msg("published on %s", channel); /* no plan requests, no soccer channels */
+    }
+    return 0;
+}
+
+static arm_sink_t arm_sink;
+
+/* A chain of reaches through (-0.6, -0.3), (-0.1, 0.2), (0.4, 0.6), (0.9, 0.3), resting at
+ * each way-point (the velocities free in [0, 1], filled with 0), seq and epoch given. */
+static int encode_reach_chain(int32_t seq, int32_t epoch)
+{
+    static const double wp[4][2] = {{-0.6, -0.3}, {-0.1, 0.2}, {0.4, 0.6}, {0.9, 0.3}};
+    static srmsg_chain_t c;
+    memset(&c, 0, sizeof c);
+    c.seq = seq;
+    c.epoch = epoch;
+    c.n_actions = 3;
+    for (int k = 0; k < 3; ++k) {
+        int32_t ids[8];
+        double v[8];
+        for (int side = 0; side < 2; ++side)
+            for (int i = 0; i < 4; ++i) {
+                ids[4 * side + i] = 10 * (k + side) + i + 1;
+                v[4 * side + i] = i < 2 ? wp[k + side][i] : 0.0;
+            }
+        /* the inner way-points' velocities free in [0, 1] */
+        const uint8_t free_mask = (uint8_t)((k > 0 ? 0x0C : 0) | (k < 2 ? 0xC0 : 0));
+        c.actions[k] = msg_action(SRMSG_ACTION_T_ACTION_REACH, ids, v, free_mask, 0.0, 1.0);
+    }
+    return srmsg_chain_t_encode(buf, 0, sizeof buf, &c);
+}
+
+static sr_status send_arm_state(const srmsg_arm_state_t *m, int64_t wall)
+{
+    const int n = encode_arm_state(m);
+    return sr_bridge_handle(&bridge, "SR_STATE_ARM_t1", buf, (size_t)n, wall);
+}
+
+/* The arm's protocol: the _ARM channels, one arm_cmd_t per state with its tick and epoch,
+ * the hold where soccer commands zero, a chain of reaches run to the end in closed loop,
+ * events, malformed and foreign input counted and dropped, plans ignored. */
+static void test_arm_protocol(void **state)
+{
+    (void)state;
+    memset(&arm_sink, 0, sizeof arm_sink);
+    int64_t wall = 1000000;
+    assert_int_equal(sr_bridge_init_domain(&bridge, 7, "_t1", arm_sink_publish, &arm_sink, NULL,
+                                           wall), SR_E_ARG);
+    assert_int_equal(sr_bridge_init_domain(&bridge, SR_BRIDGE_ARM, "_t1", arm_sink_publish,
+                                           &arm_sink, NULL, wall), SR_OK);
+    assert_string_equal(bridge.ch.state, "SR_STATE_ARM_t1");
+    assert_string_equal(bridge.ch.cmd, "SR_CMD_ARM_t1");
+    assert_string_equal(bridge.ch.chain, "SR_CHAIN_ARM_t1");
+    assert_string_equal(bridge.ch.exec, "SR_EXEC_ARM_t1");
+    assert_string_equal(bridge.ch.refine, "SR_REFINE_ARM_t1");
+    assert_string_equal(bridge.ch.status, "SR_RT_STATUS_ARM_t1");
+    assert_int_equal(sr_bridge_set_await_plan(&bridge, true), SR_E_CONFIG);
+    assert_int_equal(sr_bridge_set_await_plan(&bridge, false), SR_OK);
+    assert_int_equal(sr_bridge_poll(&bridge, wall), SR_OK);
+    assert_int_equal(arm_sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
+
+    /* Idle: each state is answered with the hold, not zero torque (the link would fall). */
+    arm_t arm = arm_at(-0.6, -0.3);
+    srmsg_arm_state_t m = an_arm_state(0, 8, &arm);
+    assert_int_equal(send_arm_state(&m, wall), SR_OK);
+    assert_int_equal(arm_sink.n_cmd, 1);
+    assert_true(arm_sink.cmd.tick == 0 && arm_sink.cmd.epoch == 8 && arm_sink.cmd.flags == 0);
+    assert_true(fabs(arm_sink.cmd.torque[1] - 11.0 * cos(-0.3)) < 1e-9);
+
+    /* Foreign and malformed input: counted and dropped, nothing answered. */
+    const srmsg_state_t soccer = a_state(1, 8);
+    int n = encode_state(&soccer);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_STATE_ARM_t1", buf, (size_t)n, wall),
+                     SR_E_DECODE);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_STATE_t1", buf, (size_t)n, wall), SR_OK);
+    assert_int_equal(bridge.n_malformed, 1);
+    m = an_arm_state(1, 8, &arm);
+    m.qdot[0] = NAN;
+    assert_int_equal(send_arm_state(&m, wall), SR_E_NOT_FINITE);
+    assert_int_equal(bridge.n_malformed, 2);
+    assert_int_equal(arm_sink.n_cmd, 1);
+    /* A soccer chain is not the arm's: refused like an invalid chain. */
+    n = encode_chain(30, 9);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_ARM_t1", buf, (size_t)n, wall),
+                     SR_E_ACTION_TYPE);
+    assert_int_equal(bridge.n_malformed, 3);
+    assert_int_equal(arm_sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
+    assert_int_equal(arm_sink.status.last_status, SR_E_ACTION_TYPE);
+    /* Plans are soccer's: SR_PLAN_ARM is not listened to. */
+    const sr_plan_t plan = a_plan(40, 9);
+    n = encode_plan(&plan);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_PLAN_ARM_t1", pbuf, (size_t)n, wall), SR_OK);
+    assert_int_equal(bridge.n_plan, 0);
+
+    /* A chain of reaches for epoch 9: READY; a state of epoch 8 is held, the chain waits. */
+    n = encode_reach_chain(31, 9);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_ARM_t1", buf, (size_t)n, wall), SR_OK);
+    assert_int_equal(arm_sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    assert_int_equal(arm_sink.status.chain_seq, 31);
+    m = an_arm_state(1, 8, &arm);
+    assert_int_equal(send_arm_state(&m, wall), SR_OK);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    assert_int_equal(sr_arm_exec_get_state(&bridge.arm), SR_EXEC_LOADED);
+
+    /* Closed loop on epoch 9: one command per state, its tick and epoch. */
+    int ticks = 0;
+    for (int64_t k = 0; k < 1000 && bridge.state != SRMSG_RUNTIME_STATUS_T_STATE_DONE; ++k) {
+        wall += 10000;
+        m = an_arm_state(k, 9, &arm);
+        const int before = arm_sink.n_cmd;
+        assert_int_equal(send_arm_state(&m, wall), SR_OK);
+        assert_int_equal(arm_sink.n_cmd, before + 1);
+        assert_true(arm_sink.cmd.tick == k && arm_sink.cmd.epoch == 9 && arm_sink.cmd.flags == 0);
+        arm_step(&arm, arm_sink.cmd.torque);
+        sr_bridge_poll(&bridge, wall);
+        ticks++;
+    }
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_DONE);
+    assert_int_equal(arm_sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_DONE);
+    assert_int_equal(arm_sink.status.action_index, 2);
+    assert_int_equal(arm_sink.n_exec, 3);
+    for (int i = 0; i < 3; ++i) {
+        const srmsg_exec_event_t *e = &arm_sink.exec[i];
+        assert_string_equal(e->name, "reach");
+        assert_true(e->chain_seq == 31 && e->epoch == 9 && e->action_index == i);
+        assert_true(e->action_type == SRMSG_ACTION_T_ACTION_REACH && e->status == 0);
+        assert_true(i == 0 || e->start_tick == arm_sink.exec[i - 1].end_tick);
+        assert_true(e->param[6] == 0.0 && e->param[7] == 0.0); /* the default fill */
+        assert_true(fabs(e->executed_duration - (double)(e->end_tick - e->start_tick) * 0.01)
+                    < 1e-12);
+    }
+    for (int i = 0; i < arm_sink.n_exec; ++i)
+        srmsg_exec_event_t_decode_cleanup(&arm_sink.exec[i]);
+    assert_true(fabs(arm.q[0] - 0.9) < 0.02 && fabs(arm.q[1] - 0.3) < 0.02);
+    assert_true(bridge.n_state == 2 + ticks && bridge.n_chain == 1);
+
+    /* Done: the states of the episode are still answered, with the hold at the end. */
+    const double q_end[2] = {arm.q[0], arm.q[1]};
+    for (int64_t k = ticks; k < ticks + 200; ++k) {
+        wall += 10000;
+        m = an_arm_state(k, 9, &arm);
+        assert_int_equal(send_arm_state(&m, wall), SR_OK);
+        assert_true(arm_sink.cmd.tick == k && arm_sink.cmd.flags == 0);
+        arm_step(&arm, arm_sink.cmd.torque);
+    }
+    assert_true(fabs(arm.q[0] - q_end[0]) < 0.003 && fabs(arm.q[1] - q_end[1]) < 0.003);
+    assert_int_equal(arm_sink.n_stop, 0);
+
+    /* A new episode elsewhere: the hold takes the new position, it does not pull the arm
+     * back to the old one. */
+    arm = arm_at(0.2, 0.1);
+    m = an_arm_state(0, 10, &arm);
+    assert_int_equal(send_arm_state(&m, wall), SR_OK);
+    assert_true(fabs(arm_sink.cmd.torque[0]) < 1e-9);
+    assert_true(fabs(arm_sink.cmd.torque[1] - 11.0 * cos(0.1)) < 1e-9);
+}
+
+/* Stale inputs while a chain runs on the arm: arm_cmd_t stops (FLAG_STOP, TICK_NONE, zero
+ * torque: the servos then hold the arm), STALE, and the chain resumes with the states. */
+static void test_arm_stale(void **state)
+{
+    (void)state;
+    memset(&arm_sink, 0, sizeof arm_sink);
+    int64_t wall = 0;
+    sr_bridge_init_domain(&bridge, SR_BRIDGE_ARM, "_t1", arm_sink_publish, &arm_sink, NULL, wall);
+    int n = encode_reach_chain(2, 4);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_ARM_t1", buf, (size_t)n, wall), SR_OK);
+    arm_t arm = arm_at(-0.6, -0.3);
+    srmsg_arm_state_t m = an_arm_state(0, 4, &arm);
+    send_arm_state(&m, wall);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    const int cmds = arm_sink.n_cmd;
+    sr_bridge_poll(&bridge, wall + SR_STALE_US - 1);
+    assert_int_equal(arm_sink.n_cmd, cmds);
+    sr_bridge_poll(&bridge, wall + 20000);
+    assert_int_equal(arm_sink.n_cmd, cmds + 1);
+    assert_true(arm_sink.cmd.tick == SRMSG_ARM_CMD_T_TICK_NONE &&
+                arm_sink.cmd.flags == SRMSG_ARM_CMD_T_FLAG_STOP && arm_sink.cmd.epoch == 4);
+    assert_true(arm_sink.cmd.torque[0] == 0.0 && arm_sink.cmd.torque[1] == 0.0);
+    assert_int_equal(arm_sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_STALE);
+    assert_int_equal(bridge.n_stale, 1);
+    sr_bridge_poll(&bridge, wall + 30000);
+    assert_int_equal(arm_sink.n_cmd, cmds + 2);
+    m = an_arm_state(1, 4, &arm);
+    send_arm_state(&m, wall + 31000);
+    assert_int_equal(arm_sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    assert_true(arm_sink.cmd.tick == 1 && arm_sink.cmd.flags == 0);
+    /* Not a chain of the soccer bridge either: reaches on SR_CHAIN are refused as before
+     * the arm had them (an unknown type then, the wrong domain now). */
+    memset(&sink, 0, sizeof sink);
+    sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall);
+    n = encode_reach_chain(3, 4);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, wall),
+                     SR_E_ACTION_TYPE);
+    assert_int_equal(bridge.n_malformed, 1);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -719,6 +997,9 @@ int main(void)
         cmocka_unit_test(test_await_plan),
         cmocka_unit_test(test_plan_before_its_state),
         cmocka_unit_test(test_failed_plan_chain_asks_again),
+        cmocka_unit_test(test_decode_arm_state),
+        cmocka_unit_test(test_arm_protocol),
+        cmocka_unit_test(test_arm_stale),
     };
     return cmocka_run_group_tests_name("bridge", tests, NULL, NULL);
 }

@@ -3,7 +3,13 @@
  * The protocol logic is transport-free: messages come in through sr_bridge_handle() with
  * the wall time, go out through a publish callback, and sr_bridge_poll() does the
  * periodic work (stale inputs, 1 Hz status). sr_runtime (main.c) wires it to an lcm_t;
- * tests drive it directly. This header does not include LCM's. */
+ * tests drive it directly. This header does not include LCM's.
+ *
+ * One bridge serves one domain (sr_runtime --domain): the soccer robot (state_t and cmd_t
+ * on SR_STATE and SR_CMD, sr_exec, plans) or the arm (arm_state_t and arm_cmd_t on
+ * SR_STATE_ARM and SR_CMD_ARM, sr_arm_exec; every channel named with the "_ARM" infix
+ * before the suffix). The protocol is the same; where the soccer bridge commands zero, the
+ * arm's holds (sr/arm_exec.h). Plans are soccer's only: the arm bridge ignores SR_PLAN_ARM. */
 #ifndef SR_BRIDGE_H
 #define SR_BRIDGE_H
 
@@ -26,12 +32,21 @@ extern "C" {
 typedef int (*sr_bridge_publish_fn)(void *ctx, const char *channel, const void *buf,
                                     size_t len);
 
+typedef enum { SR_BRIDGE_SOCCER = 0, SR_BRIDGE_ARM = 1 } sr_bridge_domain;
+
 /* A decoded state_t. */
 typedef struct {
     int64_t utime, tick;
     int32_t epoch;
     sr_actions_state_t state;
 } sr_bridge_state_msg_t;
+
+/* A decoded arm_state_t (the joints the arm executor reads). */
+typedef struct {
+    int64_t utime, tick;
+    int32_t epoch;
+    sr_arm_exec_joints_t joints;
+} sr_bridge_arm_state_msg_t;
 
 /* A decoded chain_t, validated and filled (also the scratch a plan is instantiated in). */
 typedef struct {
@@ -55,9 +70,10 @@ typedef struct {
     int32_t step, link;
 } sr_bridge_plan_request_t;
 
-/* Caller-owned (about 37 kB, the executor's refiner workspace and two plans included: make
+/* Caller-owned (about 60 kB, the executors' refiner workspaces and two plans included: make
  * it static). Fields read-only for the application. */
 typedef struct {
+    int32_t domain;                /* sr_bridge_domain */
     sr_bridge_channels_t ch;
     sr_bridge_publish_fn publish;
     void *publish_ctx;
@@ -66,7 +82,9 @@ typedef struct {
     sr_config_t cfg;
     sr_clock_manual_t plant_time;  /* set to each state's utime */
     sr_clock_t clock;
-    sr_exec_t exec;
+    sr_exec_t exec;                /* soccer */
+    sr_arm_exec_t arm;             /* arm */
+    int32_t hold_epoch;            /* arm: the episode the hold is anchored in, -1: none */
     sr_bridge_chain_msg_t rx_chain;
 
     /* Plans (SR_PLAN) and await-plan mode (docs/protocol.md). */
@@ -95,12 +113,23 @@ typedef struct {
     uint8_t tx[SR_BRIDGE_TX_MAX];
 } sr_bridge_t;
 
-/* suffix (may be NULL) is appended to every channel name; SR_E_CAPACITY if too long. */
-/* Publishes nothing: the first status goes out at the first sr_bridge_poll. */
+/* A soccer bridge: sr_bridge_init_domain(bridge, SR_BRIDGE_SOCCER, ...). */
 sr_status sr_bridge_init(sr_bridge_t *bridge, const char *suffix, sr_bridge_publish_fn publish,
                          void *publish_ctx, const sr_log_t *log, int64_t wall_us);
 
-/* Await-plan mode (off after init): while there is no chain for a state's epoch (IDLE,
+/* A bridge for `domain` (SR_E_ARG for another value). suffix (may be NULL) is appended to
+ * every channel name; SR_E_CAPACITY if too long. Publishes nothing: the first status goes
+ * out at the first sr_bridge_poll. */
+sr_status sr_bridge_init_domain(sr_bridge_t *bridge, int32_t domain, const char *suffix,
+                                sr_bridge_publish_fn publish, void *publish_ctx,
+                                const sr_log_t *log, int64_t wall_us);
+
+/* The action models and the refiner's options of the domain's executor
+ * (sr_exec_set_models, sr_arm_exec_set_models). */
+sr_status sr_bridge_set_models(sr_bridge_t *bridge, const sr_model_registry_t *models,
+                               const sr_refine_opts_t *opts, const sr_clock_t *wall);
+
+/* Await-plan mode (off after init; soccer only, SR_E_CONFIG on an arm bridge): while there is no chain for a state's epoch (IDLE,
  * FAILED, a rejected plan) every state is answered with a zero command flagged FLAG_STOP,
  * and a plan_request_t goes out on the first such state of an epoch and then every
  * SR_BRIDGE_PLAN_REQUEST_US of wall time (docs/protocol.md). */
@@ -114,12 +143,14 @@ sr_status sr_bridge_handle(sr_bridge_t *bridge, const char *channel, const void 
 /* Periodic work; call at least once per control period. */
 sr_status sr_bridge_poll(sr_bridge_t *bridge, int64_t wall_us);
 
-/* The decoders, socket-free. State: SR_E_DECODE, or SR_E_NOT_FINITE for NaN/inf.
+/* The decoders, socket-free. State, arm state: SR_E_DECODE, or SR_E_NOT_FINITE for NaN/inf
+ * in any field.
  * Chain: SR_E_DECODE, or the status of sr_chain_validate / sr_chain_fill.
  * Plan: SR_E_DECODE (truncated, trailing bytes, another type) or SR_OK; the counts are
  * copied as sent and only the entries inside the arrays are read, so sr_plan_instantiate
  * reports a count outside its array (SR_E_CAPACITY). */
 sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_msg_t *out);
+sr_status sr_bridge_decode_arm_state(const void *buf, size_t len, sr_bridge_arm_state_msg_t *out);
 sr_status sr_bridge_decode_chain(const void *buf, size_t len, sr_bridge_chain_msg_t *out);
 sr_status sr_bridge_decode_plan(const void *buf, size_t len, sr_plan_t *out);
 

@@ -20,7 +20,7 @@ extern "C" {
     X(SR_E_CONFIG,       -2,  "invalid configuration")                                     \
     X(SR_E_LIFECYCLE,    -3,  "call out of order (not initialised, no chain loaded)")      \
     X(SR_E_CAPACITY,     -4,  "a compile-time capacity is exceeded")                       \
-    X(SR_E_ACTION_TYPE,  -5,  "unknown action type")                                       \
+    X(SR_E_ACTION_TYPE,  -5,  "unknown action type, or one of another domain")            \
     X(SR_E_PARAM_COUNT,  -6,  "wrong number of parameters for the action type")            \
     X(SR_E_NOT_FINITE,   -7,  "a value is NaN or infinite")                                \
     X(SR_E_RANGE,        -8,  "a free parameter has lo > hi")                               \

@@ -19,6 +19,11 @@ _Static_assert(SR_ARRAY_LEN(((srmsg_exec_event_t *)0)->param) == SR_MAX_PARAMS_P
 _Static_assert(SR_ACTIONS_GOTO_POSE == SRMSG_ACTION_T_ACTION_GOTO_POSE, "ACTION_GOTO_POSE");
 _Static_assert(SR_ACTIONS_APPROACH_BALL == SRMSG_ACTION_T_ACTION_APPROACH_BALL, "ACTION_APPROACH");
 _Static_assert(SR_ACTIONS_DRIBBLE_BALL == SRMSG_ACTION_T_ACTION_DRIBBLE_BALL, "ACTION_DRIBBLE");
+_Static_assert(SR_ACTIONS_REACH == SRMSG_ACTION_T_ACTION_REACH, "ACTION_REACH");
+_Static_assert(SR_ARRAY_LEN(((srmsg_arm_state_t *)0)->q) == SR_REACH_N_JOINTS &&
+               SR_ARRAY_LEN(((srmsg_arm_state_t *)0)->qdot) == SR_REACH_N_JOINTS &&
+               SR_ARRAY_LEN(((srmsg_arm_cmd_t *)0)->torque) == SR_REACH_N_JOINTS,
+               "arm_state_t, arm_cmd_t joints");
 _Static_assert(SR_CHAIN_MODE_DEFAULT == SRMSG_CHAIN_T_MODE_DEFAULT, "MODE_DEFAULT");
 _Static_assert(SR_CHAIN_MODE_GREEDY == SRMSG_CHAIN_T_MODE_GREEDY, "MODE_GREEDY");
 _Static_assert(SR_CHAIN_MODE_REFINED == SRMSG_CHAIN_T_MODE_REFINED, "MODE_REFINED");
@@ -37,6 +42,7 @@ _Static_assert(SR_ARRAY_LEN(((srmsg_plan_link_t *)0)->param) == SR_PLAN_MAX_RANG
 
 /* Decode targets: fixed-size, so static storage suffices (one bridge per process). */
 static srmsg_state_t rx_state;
+static srmsg_arm_state_t rx_arm_state;
 static srmsg_chain_t rx_chain;
 static srmsg_plan_t rx_plan;
 /* The latest accepted state as received, for the plan requests (valid while the bridge's
@@ -62,6 +68,29 @@ sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_ms
     const double all[] = {m->robot_x, m->robot_y, m->robot_phi, m->robot_v, m->robot_omega,
                           m->wheel_speed[0], m->wheel_speed[1], m->ball_x, m->ball_y,
                           m->ball_vx, m->ball_vy};
+    for (size_t i = 0; i < SR_ARRAY_LEN(all); ++i)
+        if (!isfinite(all[i]))
+            return SR_E_NOT_FINITE;
+    return SR_OK;
+}
+
+sr_status sr_bridge_decode_arm_state(const void *buf, size_t len, sr_bridge_arm_state_msg_t *out)
+{
+    if (buf == NULL || out == NULL || len > INT_MAX)
+        return SR_E_DECODE;
+    const int n = srmsg_arm_state_t_decode(buf, 0, (int)len, &rx_arm_state);
+    if (n < 0 || (size_t)n != len)
+        return SR_E_DECODE;
+    const srmsg_arm_state_t *m = &rx_arm_state;
+    out->utime = m->utime;
+    out->tick = m->tick;
+    out->epoch = m->epoch;
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i) {
+        out->joints.q[i] = m->q[i];
+        out->joints.qdot[i] = m->qdot[i];
+    }
+    const double all[] = {m->q[0], m->q[1], m->qdot[0], m->qdot[1], m->torque[0],
+                          m->torque[1], m->tool[0], m->tool[1], m->tool[2]};
     for (size_t i = 0; i < SR_ARRAY_LEN(all); ++i)
         if (!isfinite(all[i]))
             return SR_E_NOT_FINITE;
@@ -175,6 +204,49 @@ static void publish_cmd(sr_bridge_t *b, int64_t tick, int32_t epoch, const sr_ac
     publish(b, b->ch.cmd, srmsg_cmd_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
 }
 
+static void publish_arm_cmd(sr_bridge_t *b, int64_t tick, int32_t epoch,
+                            const sr_arm_exec_cmd_t *c, int8_t flags)
+{
+    const srmsg_arm_cmd_t m = {
+        .utime = sr_clock_now_us(&b->clock), .tick = tick, .epoch = epoch,
+        .torque = {c->torque[0], c->torque[1]}, .flags = flags,
+    };
+    publish(b, b->ch.cmd, srmsg_arm_cmd_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
+}
+
+/* The unsolicited stop of stale inputs: zero speed, or zero torque with FLAG_STOP (the
+ * arm's servos then stop and hold it themselves, docs/protocol.md). */
+static void publish_stop(sr_bridge_t *b)
+{
+    if (b->domain == SR_BRIDGE_ARM) {
+        const sr_arm_exec_cmd_t zero = {{0.0, 0.0}};
+        publish_arm_cmd(b, SRMSG_ARM_CMD_T_TICK_NONE, b->chain_epoch, &zero,
+                        SRMSG_ARM_CMD_T_FLAG_STOP);
+    } else {
+        const sr_actions_cmd_t zero = {0.0, 0.0};
+        publish_cmd(b, SRMSG_CMD_T_TICK_NONE, b->chain_epoch, &zero, SRMSG_CMD_T_FLAG_STOP);
+    }
+}
+
+/* The executor of the bridge's domain: the current action, loading, dropping a chain. */
+static int32_t action_index(const sr_bridge_t *b)
+{
+    return b->domain == SR_BRIDGE_ARM ? b->arm.index : b->exec.index;
+}
+
+static sr_status exec_load(sr_bridge_t *b, const sr_chain_t *c)
+{
+    return b->domain == SR_BRIDGE_ARM ? sr_arm_exec_load(&b->arm, c) : sr_exec_load(&b->exec, c);
+}
+
+static void exec_abort(sr_bridge_t *b)
+{
+    if (b->domain == SR_BRIDGE_ARM)
+        sr_arm_exec_abort(&b->arm);
+    else
+        sr_exec_abort(&b->exec);
+}
+
 static void publish_status(sr_bridge_t *b, int64_t wall_us)
 {
     const srmsg_runtime_status_t m = {
@@ -182,7 +254,7 @@ static void publish_status(sr_bridge_t *b, int64_t wall_us)
         .chain_seq = b->chain_seq,
         .epoch = b->chain_epoch,
         .state = b->state,
-        .action_index = b->exec.index,
+        .action_index = action_index(b),
         .last_tick = b->last_tick,
         .last_status = b->last_status,
         .n_state = b->n_state,
@@ -289,9 +361,22 @@ static sr_status channel_name(char *dst, const char *base, const char *suffix)
 sr_status sr_bridge_init(sr_bridge_t *b, const char *suffix, sr_bridge_publish_fn publish_fn,
                          void *publish_ctx, const sr_log_t *log, int64_t wall_us)
 {
-    if (b == NULL || publish_fn == NULL)
+    return sr_bridge_init_domain(b, SR_BRIDGE_SOCCER, suffix, publish_fn, publish_ctx, log,
+                                 wall_us);
+}
+
+sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suffix,
+                                sr_bridge_publish_fn publish_fn, void *publish_ctx,
+                                const sr_log_t *log, int64_t wall_us)
+{
+    if (b == NULL || publish_fn == NULL || (domain != SR_BRIDGE_SOCCER && domain != SR_BRIDGE_ARM))
         return SR_E_ARG;
-    const char *sfx = suffix != NULL ? suffix : "";
+    /* The domain's channels: SR_STATE<S> for soccer, SR_STATE_ARM<S> for the arm, ... */
+    char sfx[SR_BRIDGE_CHANNEL_MAX];
+    const int ns = snprintf(sfx, sizeof sfx, "%s%s", domain == SR_BRIDGE_ARM ? "_ARM" : "",
+                            suffix != NULL ? suffix : "");
+    if (ns < 0 || ns >= (int)sizeof sfx)
+        return SR_E_CAPACITY;
     sr_status st = SR_OK;
     if (st == SR_OK)
         st = channel_name(b->ch.state, "SR_STATE", sfx);
@@ -311,6 +396,7 @@ sr_status sr_bridge_init(sr_bridge_t *b, const char *suffix, sr_bridge_publish_f
         st = channel_name(b->ch.plan_request, "SR_PLAN_REQUEST", sfx);
     if (st != SR_OK)
         return st;
+    b->domain = domain;
     b->publish = publish_fn;
     b->publish_ctx = publish_ctx;
     b->log = log != NULL ? *log : (sr_log_t){NULL, NULL};
@@ -320,6 +406,11 @@ sr_status sr_bridge_init(sr_bridge_t *b, const char *suffix, sr_bridge_publish_f
         return st;
     if ((st = sr_exec_init(&b->exec, &b->cfg, &b->clock, on_event, b, &b->log)) != SR_OK)
         return st;
+    sr_arm_exec_config_t arm_cfg;
+    if ((st = sr_arm_exec_config_default(&arm_cfg)) != SR_OK ||
+        (st = sr_arm_exec_init(&b->arm, &arm_cfg, &b->clock, on_event, b, &b->log)) != SR_OK)
+        return st;
+    b->hold_epoch = -1;
     b->state = SRMSG_RUNTIME_STATUS_T_STATE_IDLE;
     b->chain_seq = -1;
     b->chain_epoch = -1;
@@ -349,8 +440,19 @@ sr_status sr_bridge_set_await_plan(sr_bridge_t *b, bool on)
 {
     if (b == NULL)
         return SR_E_ARG;
+    if (on && b->domain != SR_BRIDGE_SOCCER)
+        return SR_E_CONFIG;
     b->await_plan = on;
     return SR_OK;
+}
+
+sr_status sr_bridge_set_models(sr_bridge_t *b, const sr_model_registry_t *models,
+                               const sr_refine_opts_t *opts, const sr_clock_t *wall)
+{
+    if (b == NULL)
+        return SR_E_ARG;
+    return b->domain == SR_BRIDGE_ARM ? sr_arm_exec_set_models(&b->arm, models, opts, wall)
+                                      : sr_exec_set_models(&b->exec, models, opts, wall);
 }
 
 /* A chain for states of this epoch: loaded (or a plan waiting for the epoch's first
@@ -487,21 +589,84 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
     return SR_OK;
 }
 
+/* The arm's answer to an accepted state: from the chain when one runs on its epoch, else
+ * the hold (anchored anew in each episode: the arm was reset elsewhere). */
+static void answer_arm_state(sr_bridge_t *b, const sr_bridge_arm_state_msg_t *m, int64_t wall_us)
+{
+    const bool ours = m->epoch == b->chain_epoch;
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY && ours)
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
+
+    sr_arm_exec_cmd_t cmd = {{0.0, 0.0}};
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING && ours) {
+        const sr_status es = sr_arm_exec_step(&b->arm, &m->joints, m->tick, &cmd);
+        b->hold_epoch = m->epoch; /* after the chain its hold goes on in this episode */
+        if (es == SR_DONE) {
+            b->last_status = SR_OK;
+            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_DONE, wall_us);
+        } else if (SR_FAILED(es)) {
+            b->last_status = es;
+            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_FAILED, wall_us);
+        }
+    } else {
+        if (m->epoch != b->hold_epoch) {
+            sr_arm_exec_hold_reset(&b->arm);
+            b->hold_epoch = m->epoch;
+        }
+        sr_arm_exec_hold(&b->arm, &m->joints, &cmd);
+    }
+    publish_arm_cmd(b, m->tick, m->epoch, &cmd, 0);
+}
+
+static sr_status handle_arm_state(sr_bridge_t *b, const void *buf, size_t len, int64_t wall_us)
+{
+    sr_bridge_arm_state_msg_t m;
+    const sr_status st = sr_bridge_decode_arm_state(buf, len, &m);
+    if (st != SR_OK) {
+        b->n_malformed++;
+        sr_log_write(&b->log, SR_LOG_WARN, "bridge: arm state dropped (malformed or not finite)");
+        return st;
+    }
+    b->n_state++;
+    b->last_tick = m.tick;
+    b->wall_last_state_us = wall_us;
+    if (sr_clock_manual_set(&b->plant_time, m.utime) != SR_OK)
+        b->plant_time.now_us = m.utime;
+    answer_arm_state(b, &m, wall_us);
+    return SR_OK;
+}
+
+/* SR_OK if every action of a chain is of the bridge's domain: soccer actions on SR_CHAIN,
+ * reaches on SR_CHAIN_ARM; else SR_E_ACTION_TYPE. */
+static sr_status check_domain(const sr_bridge_t *b, const sr_chain_t *c)
+{
+    for (int32_t a = 0; a < c->n_actions; ++a) {
+        const int32_t type = c->actions[a].type;
+        if (b->domain == SR_BRIDGE_ARM ? type != SR_ACTIONS_REACH : !sr_actions_type_soccer(type))
+            return SR_E_ACTION_TYPE;
+    }
+    return SR_OK;
+}
+
 static sr_status handle_chain(sr_bridge_t *b, const void *buf, size_t len, int64_t wall_us)
 {
-    const sr_status st = sr_bridge_decode_chain(buf, len, &b->rx_chain);
+    sr_status st = sr_bridge_decode_chain(buf, len, &b->rx_chain);
     if (st == SR_E_DECODE) {
         b->n_malformed++;
         sr_log_write(&b->log, SR_LOG_WARN, "bridge: chain dropped (does not decode)");
         return st;
     }
+    if (st == SR_OK)
+        st = check_domain(b, &b->rx_chain.chain);
     b->plan_pending = false;
     b->chain_from_plan = false;
     if (st != SR_OK) {
         /* A real chain that is wrong: stop whatever ran, the planner wanted something else. */
         b->n_malformed++;
         b->last_status = st;
-        sr_exec_abort(&b->exec);
+        exec_abort(b);
         b->chain_seq = -1;
         b->chain_epoch = -1;
         sr_log_write(&b->log, SR_LOG_WARN, sr_status_str(st));
@@ -510,7 +675,7 @@ static sr_status handle_chain(sr_bridge_t *b, const void *buf, size_t len, int64
         set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_IDLE, wall_us);
         return st;
     }
-    const sr_status ls = sr_exec_load(&b->exec, &b->rx_chain.chain);
+    const sr_status ls = exec_load(b, &b->rx_chain.chain);
     if (ls != SR_OK)
         return ls;
     b->n_chain++;
@@ -579,11 +744,12 @@ sr_status sr_bridge_handle(sr_bridge_t *b, const char *channel, const void *buf,
 {
     if (b == NULL || channel == NULL)
         return SR_E_ARG;
+    const bool arm = b->domain == SR_BRIDGE_ARM;
     if (strcmp(channel, b->ch.state) == 0)
-        return handle_state(b, buf, len, wall_us);
+        return arm ? handle_arm_state(b, buf, len, wall_us) : handle_state(b, buf, len, wall_us);
     if (strcmp(channel, b->ch.chain) == 0)
         return handle_chain(b, buf, len, wall_us);
-    if (strcmp(channel, b->ch.plan) == 0)
+    if (!arm && strcmp(channel, b->ch.plan) == 0)
         return handle_plan(b, buf, len, wall_us);
     return SR_OK;
 }
@@ -603,8 +769,7 @@ sr_status sr_bridge_poll(sr_bridge_t *b, int64_t wall_us)
             sr_log_write(&b->log, SR_LOG_WARN, "bridge: state stale, stopping");
         }
         if (wall_us - b->wall_last_stop_us >= period) {
-            const sr_actions_cmd_t zero = {0.0, 0.0};
-            publish_cmd(b, SRMSG_CMD_T_TICK_NONE, b->chain_epoch, &zero, SRMSG_CMD_T_FLAG_STOP);
+            publish_stop(b);
             b->wall_last_stop_us = wall_us;
         }
     }

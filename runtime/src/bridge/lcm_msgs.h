@@ -4,6 +4,8 @@
 #define SR_BRIDGE_LCM_MSGS_H
 
 #include "srmsg_action_t.h"
+#include "srmsg_arm_cmd_t.h"
+#include "srmsg_arm_state_t.h"
 #include "srmsg_chain_t.h"
 #include "srmsg_cmd_t.h"
 #include "srmsg_exec_event_t.h"

@@ -14,12 +14,13 @@
 #include "sr_models.h"
 
 static volatile sig_atomic_t quit;
-static sr_bridge_t bridge; /* ~40 kB (the refiner's workspace): static, not on the stack */
+static sr_bridge_t bridge; /* ~60 kB (the refiners' workspaces): static, not on the stack */
 
 /* The LCM instances: `bus` (--lcm) carries SR_CHAIN and SR_PLAN in and SR_EXEC,
  * SR_REFINE, SR_RT_STATUS, SR_PLAN_REQUEST out;
  * `state` receives SR_STATE and `cmd` only publishes SR_CMD (so LCM never opens a receive
- * socket for it). Either is `bus` when its URL is absent or the same. */
+ * socket for it). Either is `bus` when its URL is absent or the same. With --domain arm
+ * the channels are the _ARM ones (SR_STATE_ARM, ...) and there is no SR_PLAN. */
 typedef struct {
     lcm_t *bus, *state, *cmd;
 } lcm_set_t;
@@ -91,10 +92,14 @@ static void log_stderr(void *ctx, sr_log_level level, const char *msg)
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: sr_runtime [--lcm URL] [--lcm-state URL] [--lcm-cmd URL] [--suffix S]\n"
+    fprintf(f, "usage: sr_runtime [--domain soccer|arm] [--lcm URL] [--lcm-state URL]\n"
+               "                  [--lcm-cmd URL] [--suffix S]\n"
                "                  [--refine-strategy compass|ga] [--refine-evals N]\n"
                "                  [--refine-deadline-us N] [--refine-seed N] [--await-plan]\n"
                "                  [--quiet]\n"
+               "  --domain D    soccer (default: state_t/cmd_t on SR_STATE/SR_CMD, ...) or arm\n"
+               "                (arm_state_t/arm_cmd_t, chains of reach actions, every channel\n"
+               "                with the _ARM infix: SR_STATE_ARM, SR_CMD_ARM, SR_CHAIN_ARM, ...)\n"
                "  --lcm URL     LCM provider (default: LCM's default, udpm)\n"
                "  --lcm-state URL  receive SR_STATE there instead (default: --lcm)\n"
                "  --lcm-cmd URL    publish SR_CMD there instead (default: --lcm)\n"
@@ -104,20 +109,32 @@ static void usage(FILE *f)
                "  --refine-deadline-us N  wall-time bound of one refinement (default 5000)\n"
                "  --refine-seed N    the refiner's seed (default 1)\n"
                "  --await-plan  no chain for a state's epoch: answer it with a stop and ask\n"
-               "                for a plan on SR_PLAN_REQUEST (at most every 0.5 s)\n"
+               "                for a plan on SR_PLAN_REQUEST (at most every 0.5 s; soccer only)\n"
                "  --quiet       no log output\n"
                "Runs chains from SR_CHAIN, and plans from SR_PLAN made into chains through the\n"
-               "compiled binding tables, against states on SR_STATE (docs/protocol.md).\n");
+               "compiled binding tables, against states on SR_STATE (docs/protocol.md); with\n"
+               "--domain arm, chains of reach actions from SR_CHAIN_ARM on SR_STATE_ARM.\n");
 }
 
 int main(int argc, char **argv)
 {
     const char *url = NULL, *state_url = NULL, *cmd_url = NULL, *suffix = "";
     int quiet = 0, await_plan = 0;
+    int32_t domain = SR_BRIDGE_SOCCER;
     sr_refine_opts_t ropts;
     sr_refine_opts_default(&ropts);
     for (int i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--lcm") == 0 && i + 1 < argc) {
+        if (strcmp(argv[i], "--domain") == 0 && i + 1 < argc) {
+            const char *v = argv[++i];
+            if (strcmp(v, "soccer") == 0) {
+                domain = SR_BRIDGE_SOCCER;
+            } else if (strcmp(v, "arm") == 0) {
+                domain = SR_BRIDGE_ARM;
+            } else {
+                fprintf(stderr, "sr_runtime: --domain: %s is not soccer or arm\n", v);
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--lcm") == 0 && i + 1 < argc) {
             url = argv[++i];
         } else if (strcmp(argv[i], "--lcm-state") == 0 && i + 1 < argc) {
             state_url = argv[++i];
@@ -162,6 +179,10 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    if (await_plan && domain != SR_BRIDGE_SOCCER) {
+        fprintf(stderr, "sr_runtime: --await-plan: plans are for the soccer domain only\n");
+        return 2;
+    }
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
 
@@ -180,7 +201,8 @@ int main(int argc, char **argv)
         return 1;
     }
     const sr_log_t log = {quiet ? NULL : log_stderr, NULL};
-    const sr_status st = sr_bridge_init(&bridge, suffix, publish, &lcms, &log, wall_us());
+    const sr_status st =
+        sr_bridge_init_domain(&bridge, domain, suffix, publish, &lcms, &log, wall_us());
     if (st != SR_OK) {
         fprintf(stderr, "sr_runtime: %s\n", sr_status_str(st));
         destroy_lcms(&lcms);
@@ -206,7 +228,7 @@ int main(int argc, char **argv)
     if (ms == SR_OK)
         ms = sr_clock_init(&wall, wall_clock_now, NULL);
     if (ms == SR_OK)
-        ms = sr_exec_set_models(&bridge.exec, &models, &ropts, &wall);
+        ms = sr_bridge_set_models(&bridge, &models, &ropts, &wall);
     if (ms != SR_OK) {
         fprintf(stderr, "sr_runtime: models or refiner options: %s\n", sr_status_str(ms));
         destroy_lcms(&lcms);
@@ -216,10 +238,13 @@ int main(int argc, char **argv)
      * handler (liblcm 1.3.1 crashes); lcm_destroy drops them. */
     lcm_subscribe(lcms.state, bridge.ch.state, on_message, &bridge);
     lcm_subscribe(lcms.bus, bridge.ch.chain, on_message, &bridge);
-    lcm_subscribe(lcms.bus, bridge.ch.plan, on_message, &bridge);
+    if (domain == SR_BRIDGE_SOCCER)
+        lcm_subscribe(lcms.bus, bridge.ch.plan, on_message, &bridge);
     if (!quiet)
-        fprintf(stderr, "sr_runtime: listening on %s, %s, %s%s\n", bridge.ch.state,
-                bridge.ch.chain, bridge.ch.plan, await_plan ? " (awaiting a plan)" : "");
+        fprintf(stderr, "sr_runtime: listening on %s, %s%s%s%s\n", bridge.ch.state,
+                bridge.ch.chain, domain == SR_BRIDGE_SOCCER ? ", " : "",
+                domain == SR_BRIDGE_SOCCER ? bridge.ch.plan : "",
+                await_plan ? " (awaiting a plan)" : "");
 
     /* Poll every instance something is subscribed on (not a publish-only cmd instance:
      * asking LCM for its fd would open a receive socket). When both are ready, the bus
