@@ -6,9 +6,10 @@ the joint velocities at the interior way-points (the paper's). Their ranges come
 geometry, so that every choice is a feasible ramp (docs/arm.md):
 
 * a joint that keeps its direction through a way-point may pass it at a speed in
-  [0, min(v_max, sqrt(a d_in), sqrt(a d_out))] along that direction (d_in, d_out: the
-  joint's distances of the segments before and after; a ramp at acceleration a can then
-  reach and leave that speed, and even rest in between, within either segment);
+  [0, min(v_max, sqrt(a d)) - tol_v] along that direction, d = min(d_in, d_out) - 2 tol_q
+  (d_in, d_out: the joint's distances of the segments before and after; a ramp at
+  acceleration a can then reach and leave that speed, and even rest in between, within
+  either segment, from any hand-over the reach's post-condition tolerates);
 * a joint that reverses or stands still there must pass at 0 (bound);
 * the arm rests at the last way-point (bound 0).
 
@@ -29,6 +30,7 @@ V_MAX = 1.5
 V_CRUISE = 1.2
 ACCEL = 4.0
 Q_LO, Q_HI = (-2.9, -1.4), (2.9, 1.4)
+TOL_Q, TOL_V = 0.02, 0.10      # the reach's post-condition (SR_REACH_TOL_Q, _TOL_V)
 ACTION_REACH = 4
 PARAM_NAMES = ("q_pan", "q_tilt", "v_pan", "v_tilt", "qg_pan", "qg_tilt", "vg_pan",
                "vg_tilt")
@@ -51,7 +53,14 @@ def way_point_ranges(path):
             if d_in * d_out <= 0.0:
                 r.append((0.0, 0.0))
                 continue
-            top = min(V_MAX, math.sqrt(ACCEL * abs(d_in)), math.sqrt(ACCEL * abs(d_out)))
+            # The next reach starts from the measured state, which the post-condition
+            # leaves up to TOL_Q short of the way-point and TOL_V off its velocity: keep
+            # that margin, so that a ramp from any hand-over stays feasible.
+            d = min(abs(d_in), abs(d_out)) - 2.0 * TOL_Q
+            top = min(V_MAX, math.sqrt(ACCEL * d) if d > 0.0 else 0.0) - TOL_V
+            if top <= 0.0:
+                r.append((0.0, 0.0))
+                continue
             r.append((0.0, top) if d_in > 0 else (-top, 0.0))
         out.append(r)
     out.append([(0.0, 0.0), (0.0, 0.0)])
@@ -112,23 +121,25 @@ def reset_message(sr, q, qdot=(0.0, 0.0), seed=0):
 def smoothness(states, events, dt=0.010):
     """Stops at the interior way-points and the integrated squared jerk [rad^2/s^5] of the
     executed motion (third differences of the measured joint angles), up to the chain's
-    end (the plant holds on until the pause, a number of ticks the machine's load sets)."""
-    if events:
-        states = [s for s in states if s.tick <= events[-1].end_tick]
-    q = np.array([s.q for s in states], dtype=float)
-    qd = np.array([s.qdot for s in states], dtype=float)
-    ticks = [s.tick for s in states]
+    end (the plant holds on until the pause, a number of ticks the machine's load sets).
+    States arrive over UDP: a difference is taken only over four consecutive ticks that all
+    arrived, so a lost state leaves a gap instead of a spike."""
+    end = events[-1].end_tick if events else None
+    by_tick = {s.tick: s for s in states if end is None or s.tick <= end}
+    ticks = sorted(by_tick)
+    q = {t: np.asarray(by_tick[t].q, dtype=float) for t in ticks}
+    speed = {t: float(np.linalg.norm(by_tick[t].qdot)) for t in ticks}
     stops = 0
-    speed = np.linalg.norm(qd, axis=1) if len(qd) else qd
     for ev in events[:-1]:
-        if ev.end_tick in ticks:
-            k = ticks.index(ev.end_tick)
-            if speed[max(0, k - STOP_WINDOW):k + STOP_WINDOW + 1].min() < STOP_SPEED:
-                stops += 1
+        near = [speed[t] for t in range(ev.end_tick - STOP_WINDOW, ev.end_tick + STOP_WINDOW + 1)
+                if t in speed]
+        if near and min(near) < STOP_SPEED:
+            stops += 1
     jerk = 0.0
-    if len(q) >= 4:
-        j3 = np.diff(q, n=3, axis=0) / dt ** 3
-        jerk = float(np.sum(j3 ** 2) * dt)
+    for t in ticks:
+        if t + 3 in q and t + 2 in q and t + 1 in q:
+            j3 = (q[t + 3] - 3.0 * q[t + 2] + 3.0 * q[t + 1] - q[t]) / dt ** 3
+            jerk += float(np.sum(j3 ** 2)) * dt
     return stops, jerk
 
 

@@ -3,11 +3,13 @@
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
  * generator: seamless.codegen 1, model ABI 1
  * approachBall (type 2): data sha256 010a2ac7aba7d0c8761018ed3e5dffdf71d4a1495655553b1bddbaaa1af94626
- * dribbleBall (type 3): data sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed */
+ * dribbleBall (type 3): data sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed
+ * reach (type 4): data sha256 703587056c261580f7c4efb0456732c020368406c03358c31b51c11f23feee70 */
 
 #include "sr_models.h"
 #include "sr_model_approach_ball.h"
 #include "sr_model_dribble_ball.h"
+#include "sr_model_reach.h"
 
 #if SR_MODEL_ABI != 1
 #error "model ABI mismatch: regenerate with make models (sr_models.c was generated for model ABI 1)"
@@ -16,5 +18,6 @@
 const sr_model_t *const sr_models_all[SR_MODELS_COUNT + 1] = {
     &sr_model_approach_ball,
     &sr_model_dribble_ball,
+    &sr_model_reach,
     0,
 };

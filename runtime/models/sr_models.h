@@ -3,7 +3,8 @@
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
  * generator: seamless.codegen 1, model ABI 1
  * approachBall (type 2): data sha256 010a2ac7aba7d0c8761018ed3e5dffdf71d4a1495655553b1bddbaaa1af94626
- * dribbleBall (type 3): data sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed */
+ * dribbleBall (type 3): data sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed
+ * reach (type 4): data sha256 703587056c261580f7c4efb0456732c020368406c03358c31b51c11f23feee70 */
 
 #ifndef SR_MODELS_H
 #define SR_MODELS_H
@@ -18,7 +19,7 @@
 extern "C" {
 #endif
 
-#define SR_MODELS_COUNT 2
+#define SR_MODELS_COUNT 3
 
 /* In the order of their action type, then a NULL. */
 extern const sr_model_t *const sr_models_all[SR_MODELS_COUNT + 1];

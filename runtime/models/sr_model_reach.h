@@ -1,0 +1,35 @@
+/* sr_model_reach.h: the action model of reach (action type 4), a model tree.
+ *
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
+ * generator: seamless.codegen 1, model ABI 1
+ * data: arm_reach.lcmlog
+ *   1101 rows, sha256 703587056c261580f7c4efb0456732c020368406c03358c31b51c11f23feee70
+ * options: sha256 1dfa5f2e97b9c7447d9b46d5953b6bd73f84bf779e62d57339a8d121fdab7886
+ *   {"action":"reach","action_type":4,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":true,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.009324723754169498,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["reach"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"reach"}
+ * test MAE 0.0086 s on 367 held-out rows (fit on the other 734); these tables are fit on all 1101.
+ * tree: 24 leaves, 47 nodes; features (reach): d_pan, d_tilt, u0_pan, u0_tilt, u1_pan, u1_tilt, d_max */
+
+#ifndef SR_MODEL_REACH_H
+#define SR_MODEL_REACH_H
+
+#include "sr/model.h"
+
+#if SR_MODEL_ABI != 1
+#error "model ABI mismatch: regenerate with make models (sr_model_reach.h was generated for model ABI 1)"
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SR_MODEL_REACH_ACTION_TYPE 4
+#define SR_MODEL_REACH_N_FEATURES 7
+#define SR_MODEL_REACH_N_NODES 47
+#define SR_MODEL_REACH_N_LEAVES 24
+
+extern const sr_model_t sr_model_reach;
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* SR_MODEL_REACH_H */
