@@ -34,11 +34,10 @@ TOL_Q, TOL_V = 0.02, 0.10      # the reach's post-condition (SR_REACH_TOL_Q, _TO
 ACTION_REACH = 4
 PARAM_NAMES = ("q_pan", "q_tilt", "v_pan", "v_tilt", "qg_pan", "qg_tilt", "vg_pan",
                "vg_tilt")
-# A stop at a way-point: the joint-speed norm falls below STOP_SPEED within STOP_WINDOW
-# ticks of the hand-over (the reach's post-condition hands over within 0.1 rad/s of the
-# way-point velocity, so a "zero" hand-over happens while still creeping).
+# A stop at a way-point: the arm passes it slower than this (the joint-speed norm measured
+# at the hand-over, which starts the next action: its executed v0). The reach hands over
+# within 0.1 rad/s of the way-point velocity, so a "zero" hand-over still creeps.
 STOP_SPEED = 0.2         # [rad/s], a sixth of the cruise speed
-STOP_WINDOW = 5          # [ticks], 50 ms
 MODES = {"default": 0, "greedy": 1, "refined": 2}
 
 
@@ -120,26 +119,26 @@ def reset_message(sr, q, qdot=(0.0, 0.0), seed=0):
 
 def smoothness(states, events, dt=0.010):
     """Stops at the interior way-points and the integrated squared jerk [rad^2/s^5] of the
-    executed motion (third differences of the measured joint angles), up to the chain's
-    end (the plant holds on until the pause, a number of ticks the machine's load sets).
-    States arrive over UDP: a difference is taken only over four consecutive ticks that all
-    arrived, so a lost state leaves a gap instead of a spike."""
+    executed motion, up to the chain's end (the plant holds on until the pause, a number of
+    ticks the machine's load sets). A stop is read from the events (each action reports the
+    measured start it executed from), which the session receives in full; the jerk from the
+    states (third differences of the measured joint angles), which arrive over UDP with a
+    receive buffer that can overflow on a busy machine: a difference is taken only over
+    four consecutive ticks that all arrived, so a lost state leaves a gap, not a spike, and
+    the sum is scaled by the share of differences that could be taken (1 without loss)."""
+    stops = sum(1 for ev in events[1:] if math.hypot(ev.param[2], ev.param[3]) < STOP_SPEED)
     end = events[-1].end_tick if events else None
-    by_tick = {s.tick: s for s in states if end is None or s.tick <= end}
-    ticks = sorted(by_tick)
-    q = {t: np.asarray(by_tick[t].q, dtype=float) for t in ticks}
-    speed = {t: float(np.linalg.norm(by_tick[t].qdot)) for t in ticks}
-    stops = 0
-    for ev in events[:-1]:
-        near = [speed[t] for t in range(ev.end_tick - STOP_WINDOW, ev.end_tick + STOP_WINDOW + 1)
-                if t in speed]
-        if near and min(near) < STOP_SPEED:
-            stops += 1
-    jerk = 0.0
-    for t in ticks:
+    q = {s.tick: np.asarray(s.q, dtype=float) for s in states
+         if end is None or s.tick <= end}
+    jerk, taken = 0.0, 0
+    for t in sorted(q):
         if t + 3 in q and t + 2 in q and t + 1 in q:
             j3 = (q[t + 3] - 3.0 * q[t + 2] + 3.0 * q[t + 1] - q[t]) / dt ** 3
             jerk += float(np.sum(j3 ** 2)) * dt
+            taken += 1
+    possible = max(q) - min(q) - 2 if q else 0
+    if taken and possible > taken:
+        jerk *= possible / taken
     return stops, jerk
 
 

@@ -303,37 +303,7 @@ class Session:
                              lambda: "the simulator's first state after the reset (a reset "
                              "the simulator finds invalid is counted in its n_malformed: "
                              f"{getattr(self._sim_status, 'n_malformed', '?')} so far)")
-            ended = (sr.runtime_status_t.STATE_DONE, sr.runtime_status_t.STATE_FAILED)
-            sim_time_limit = max_ticks * CONTROL_PERIOD
-            wall_timeout = wall_timeout or 30.0 + sim_time_limit
-            deadline = time.monotonic() + wall_timeout
-
-            def finished():
-                st = self._rt_status
-                if st is not None and st.chain_seq == chain.seq and st.state in ended \
-                        and len(trace.events) >= self._expected_events(chain, st):
-                    return True
-                sim = self._sim_status
-                return sim is not None and sim.epoch == epoch and sim.paused
-
-            while not finished():
-                if time.monotonic() > deadline:
-                    trace.timed_out = True
-                    break
-                self._check_alive()
-                self._handle(20)
-            # The runtime publishes an action's event before the status that ends the chain,
-            # but UDP may reorder: wait briefly for an event still in flight.
-            end = time.monotonic() + 0.05
-            while not trace.timed_out and time.monotonic() < end and \
-                    len(trace.events) < self._expected_events(chain, self._rt_status):
-                self._handle(5)
-            if self.lc_state is not None:
-                self._catch_up_states(trace)
-            trace.final_status = self._rt_status
-            pause = self.ctrl_type()
-            pause.op, pause.seq = self.ctrl_type.OP_PAUSE, epoch
-            self._publish("SR_SIM_CTRL", pause)
+            self._run_to_end(trace, lambda: chain.n_actions, max_ticks, wall_timeout)
         finally:
             self._trace = None
             if self._log is not None:
@@ -365,8 +335,7 @@ class Session:
         self._wait(lambda: b"plan node: ready" in log.read_bytes(), timeout=20.0,
                    what="the planner node to come up")
 
-    def run_plan(self, reset, max_ticks, n_steps_hint=None, log_path=None,
-                 wall_timeout=None, seq=None):
+    def run_plan(self, reset, max_ticks, log_path=None, wall_timeout=None, seq=None):
         """Run one episode on the planning path: reset, and the runtime (--await-plan) asks
         the planner node for a plan, instantiates, refines and executes it. Ends when the
         first plan's chain ends (or the simulator pauses at max_ticks). The trace holds the
@@ -394,43 +363,10 @@ class Session:
             self._send_until(lambda: trace.plan_request_wall is not None, "SR_SIM_CTRL", reset,
                              "the runtime's plan request after the reset (is it running "
                              "with --await-plan?)")
-            ended = (sr.runtime_status_t.STATE_DONE, sr.runtime_status_t.STATE_FAILED)
-            wall_timeout = wall_timeout or 30.0 + max_ticks * CONTROL_PERIOD
-            deadline = time.monotonic() + wall_timeout
-
-            def expected():
-                n = trace.plan.n_steps if trace.plan is not None else 0
-                st = self._rt_status
-                if st.state == sr.runtime_status_t.STATE_DONE:
-                    return n
-                return min(n, st.action_index + 1)
-
-            def finished():
-                st = self._rt_status
-                if trace.plan is not None and st is not None and st.chain_seq == trace.chain_seq \
-                        and st.state in ended and len(trace.events) >= expected():
-                    return True
-                sim = self._sim_status
-                return sim is not None and sim.epoch == epoch and sim.paused
-
-            while not finished():
-                if time.monotonic() > deadline:
-                    trace.timed_out = True
-                    break
-                self._check_alive()
-                if trace.first_cmd_wall is None and trace.plan is not None:
-                    cmd_lc.handle_timeout(5)
-                self._handle(5 if trace.first_cmd_wall is None else 20)
-            end = time.monotonic() + 0.05
-            while not trace.timed_out and time.monotonic() < end and trace.plan is not None \
-                    and len(trace.events) < expected():
-                self._handle(5)
-            if self.lc_state is not None:
-                self._catch_up_states(trace)
-            trace.final_status = self._rt_status
-            pause = sr.sim_ctrl_t()
-            pause.op, pause.seq = sr.sim_ctrl_t.OP_PAUSE, epoch
-            self._publish("SR_SIM_CTRL", pause)
+            self._run_to_end(trace, lambda: None if trace.plan is None else trace.plan.n_steps,
+                             max_ticks, wall_timeout,
+                             poll=lambda: cmd_lc.handle_timeout(5)
+                             if trace.first_cmd_wall is None and trace.plan is not None else None)
         finally:
             self._trace = None
             del cmd_lc
@@ -440,11 +376,52 @@ class Session:
         trace.wall_time = time.monotonic() - t0
         return trace
 
-    def _expected_events(self, chain, status):
-        # A failed chain publishes the event of the action that failed, then stops.
-        if status.state == self.sr.runtime_status_t.STATE_DONE:
-            return chain.n_actions
-        return min(chain.n_actions, status.action_index + 1)
+    def _run_to_end(self, trace, n_actions, max_ticks, wall_timeout, poll=None):
+        """Handle messages until the chain of trace.chain_seq ends (DONE or FAILED, with the
+        events that ending implies: n_actions(), None while unknown) or the simulator pauses
+        at max_ticks; then wait briefly for events still in flight, catch up on the states,
+        and pause the simulator. poll: called each round (more sockets to serve)."""
+        sr = self.sr
+        ended = (sr.runtime_status_t.STATE_DONE, sr.runtime_status_t.STATE_FAILED)
+        wall_timeout = wall_timeout or 30.0 + max_ticks * CONTROL_PERIOD
+        deadline = time.monotonic() + wall_timeout
+
+        def expected():
+            n, st = n_actions(), self._rt_status
+            if n is None or st is None:
+                return None
+            # A failed chain publishes the event of the action that failed, then stops.
+            return n if st.state == sr.runtime_status_t.STATE_DONE else \
+                min(n, st.action_index + 1)
+
+        def finished():
+            st, want = self._rt_status, expected()
+            if want is not None and st.chain_seq == trace.chain_seq and st.state in ended \
+                    and len(trace.events) >= want:
+                return True
+            sim = self._sim_status
+            return sim is not None and sim.epoch == trace.epoch and sim.paused
+
+        while not finished():
+            if time.monotonic() > deadline:
+                trace.timed_out = True
+                break
+            self._check_alive()
+            if poll is not None:
+                poll()
+            self._handle(5 if poll is not None else 20)
+        # The runtime publishes an action's event before the status that ends the chain,
+        # but UDP may reorder: wait briefly for an event still in flight.
+        end = time.monotonic() + 0.05
+        while not trace.timed_out and time.monotonic() < end and expected() is not None \
+                and len(trace.events) < expected():
+            self._handle(5)
+        if self.lc_state is not None:
+            self._catch_up_states(trace)
+        trace.final_status = self._rt_status
+        pause = self.ctrl_type()
+        pause.op, pause.seq = self.ctrl_type.OP_PAUSE, trace.epoch
+        self._publish("SR_SIM_CTRL", pause)
 
     def _rt_left_ready(self, seq):
         st = self._rt_status

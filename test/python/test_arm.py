@@ -75,21 +75,25 @@ def test_bound_velocities_must_lie_in_their_range():
         arm.chain([(0.0, 0.0)] * 10)
 
 
-def _states(qs, qds):
-    return [SimpleNamespace(tick=t, q=q, qdot=qd) for t, (q, qd) in enumerate(zip(qs, qds))]
+def _states(qs):
+    return [SimpleNamespace(tick=t, q=q) for t, q in enumerate(qs)]
+
+
+def _event(end_tick, v0):
+    return SimpleNamespace(end_tick=end_tick, param=[0.0, 0.0, v0[0], v0[1]] + [0.0] * 4)
 
 
 def test_smoothness_counts_stops_and_skips_lost_states():
     t = np.arange(60) * 0.01
     q = [(0.5 * x, 0.0) for x in t]                     # constant velocity: no jerk
-    qd = [(0.5, 0.0)] * 60
-    qd[30] = (0.05, 0.0)                                # a stop at the hand-over of tick 30
-    evs = [SimpleNamespace(end_tick=30), SimpleNamespace(end_tick=59)]
-    stops, jerk = arm.smoothness(_states(q, qd), evs)
-    assert stops == 1 and jerk == pytest.approx(0.0, abs=1e-6)
-    states = _states(q, qd)
-    del states[40]                                      # lost over UDP
-    q_kink = [(0.5 * x if x < 0.3 else 0.15, 0.0) for x in t]
-    stops, jerk = arm.smoothness([s for i, s in enumerate(_states(q_kink, qd)) if i != 45],
-                                 evs)
-    assert jerk > 0.0
+    evs = [_event(20, (0.0, 0.0)), _event(40, (0.1, 0.1)), _event(59, (0.5, 0.0))]
+    stops, jerk = arm.smoothness(_states(q), evs)
+    assert stops == 1                                   # the hand-over at 0.14 rad/s
+    assert jerk == pytest.approx(0.0, abs=1e-6)
+    kink = [(0.5 * x if x < 0.3 else 0.15, 0.0) for x in t]
+    full = arm.smoothness(_states(kink), evs)[1]
+    lost = [s for s in _states(kink) if s.tick != 45]   # far from the kink: scaled up by
+    assert full > 0.0                                   # the share of differences lost
+    assert arm.smoothness(lost, evs)[1] == pytest.approx(full * 57 / 53)
+    spiky = [s for s in _states(kink) if s.tick != 29]  # at the kink: a gap, not a spike
+    assert arm.smoothness(spiky, evs)[1] <= full
