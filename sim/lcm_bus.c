@@ -1,4 +1,4 @@
-/* LCM plumbing shared by the plant loops (see lcm_bus.h). */
+/* The plant loop's LCM plumbing (see lcm_bus.h). */
 #ifndef _GNU_SOURCE
 #define _GNU_SOURCE /* ppoll */
 #endif

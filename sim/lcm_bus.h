@@ -1,5 +1,5 @@
-/* The LCM plumbing both plant loops share (plant.c, arm_plant.c): the set of instances for
- * the control bus, the state and the command channels, the wait on them, the wall clock. */
+/* The plant loop's LCM plumbing (plant_loop.c): the set of instances for the control bus,
+ * the state and the command channels, the wait on them, the wall clock. */
 #ifndef SIM_LCM_BUS_H
 #define SIM_LCM_BUS_H
 

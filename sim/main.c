@@ -3,77 +3,21 @@
  *   sr_sim [--lcm URL] [--lcm-state URL] [--lcm-cmd URL] [--suffix S] [--quiet]
  *
  * Runs until OP_QUIT on SR_SIM_CTRL<S>, SIGINT or SIGTERM. */
-#include <signal.h>
-#include <stdio.h>
-#include <string.h>
-
 #include "plant.h"
-
-static volatile sig_atomic_t stop_requested;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    stop_requested = 1;
-}
-
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: sr_sim [--lcm URL] [--lcm-state URL] [--lcm-cmd URL] [--suffix S] [--quiet]\n"
-            "  --lcm URL    LCM provider (default: LCM's default udpm URL)\n"
-            "  --lcm-state URL  publish SR_STATE there instead (default: --lcm)\n"
-            "  --lcm-cmd URL    receive SR_CMD there instead (default: --lcm)\n"
-            "  --suffix S   appended to every channel name (SR_SIM_CTRL, SR_CMD, SR_STATE,\n"
-            "               SR_SIM_STATUS), so several simulators share one network\n"
-            "  --quiet      no log lines on stderr\n");
-}
+#include "plant_main.h"
 
 int main(int argc, char **argv)
 {
-    sim_plant_config cfg;
-    memset(&cfg, 0, sizeof cfg);
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--lcm") == 0 && i + 1 < argc) {
-            cfg.lcm_url = argv[++i];
-        } else if (strcmp(argv[i], "--lcm-state") == 0 && i + 1 < argc) {
-            cfg.lcm_state_url = argv[++i];
-        } else if (strcmp(argv[i], "--lcm-cmd") == 0 && i + 1 < argc) {
-            cfg.lcm_cmd_url = argv[++i];
-        } else if (strcmp(argv[i], "--suffix") == 0 && i + 1 < argc) {
-            cfg.suffix = argv[++i];
-        } else if (strcmp(argv[i], "--quiet") == 0) {
-            cfg.quiet = 1;
-        } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else {
-            fprintf(stderr, "sr_sim: unknown argument '%s'\n", argv[i]);
-            usage(stderr);
-            return 2;
-        }
-    }
-
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-
-    sim_plant *plant = sim_plant_create(&cfg);
-    if (!plant) {
-        fprintf(stderr,
-                "sr_sim: cannot start (LCM URLs '%s', state '%s', cmd '%s'; suffix at most %d "
-                "chars)\n",
-                cfg.lcm_url ? cfg.lcm_url : "default",
-                cfg.lcm_state_url ? cfg.lcm_state_url : "same",
-                cfg.lcm_cmd_url ? cfg.lcm_cmd_url : "same", SIM_PLANT_MAX_SUFFIX);
-        return 1;
-    }
-    if (!cfg.quiet)
-        fprintf(stderr, "sr_sim: ready (suffix '%s')\n", cfg.suffix ? cfg.suffix : "");
-    int rc = sim_plant_run(plant, &stop_requested);
-    sim_plant_destroy(plant);
-    return rc == 0 ? 0 : 1;
+    static const sim_plant_program program = {
+        "sr_sim",
+        "usage: sr_sim [--lcm URL] [--lcm-state URL] [--lcm-cmd URL] [--suffix S] [--quiet]\n"
+        "  --lcm URL    LCM provider (default: LCM's default udpm URL)\n"
+        "  --lcm-state URL  publish SR_STATE there instead (default: --lcm)\n"
+        "  --lcm-cmd URL    receive SR_CMD there instead (default: --lcm)\n"
+        "  --suffix S   appended to every channel name (SR_SIM_CTRL, SR_CMD, SR_STATE,\n"
+        "               SR_SIM_STATUS), so several simulators share one network\n"
+        "  --quiet      no log lines on stderr\n",
+        sim_plant_create,
+    };
+    return sim_plant_main(argc, argv, &program);
 }

@@ -12,8 +12,10 @@ SIM_BIN      := $(BUILD)/bin
 SIM_CFLAGS    = $(CFLAGS_BASE) -D_DEFAULT_SOURCE $(ODE_CFLAGS) $(LCM_CFLAGS) \
                 -I$(LCM_C_DIR) -I$(SIM_DIR)
 SIM_WORLD_SRCS := $(SIM_DIR)/diff_drive.c $(SIM_DIR)/soccer_world.c $(SIM_DIR)/soccer_trials.c
-SIM_PLANT_SRCS := $(SIM_DIR)/plant.c $(SIM_DIR)/sim_rng.c $(SIM_DIR)/lcm_bus.c
-SIM_ARM_SRCS   := $(SIM_DIR)/arm_world.c $(SIM_DIR)/arm_plant.c $(SIM_DIR)/lcm_bus.c
+# The plant loop and its LCM plumbing, which both plants run.
+SIM_LOOP_SRCS  := $(SIM_DIR)/plant_loop.c $(SIM_DIR)/lcm_bus.c
+SIM_PLANT_SRCS := $(SIM_DIR)/plant.c $(SIM_DIR)/sim_rng.c $(SIM_LOOP_SRCS)
+SIM_ARM_SRCS   := $(SIM_DIR)/arm_world.c $(SIM_DIR)/arm_plant.c $(SIM_LOOP_SRCS)
 SIM_WORLD_OBJS  = $(patsubst $(SIM_DIR)/%.c,$(SIM_OBJ)/%.o,$(SIM_WORLD_SRCS))
 SIM_PLANT_OBJS  = $(patsubst $(SIM_DIR)/%.c,$(SIM_OBJ)/%.o,$(SIM_PLANT_SRCS))
 SIM_ARM_OBJS    = $(patsubst $(SIM_DIR)/%.c,$(SIM_OBJ)/%.o,$(SIM_ARM_SRCS))
@@ -31,11 +33,12 @@ $(SIM_OBJ)/%.o: $(SIM_DIR)/%.c $(SIM_HEADERS) $(LCM_LIB)
 $(SIM_OBJ)/arm_world.o: SIM_CFLAGS += -Iruntime/include
 $(SIM_OBJ)/arm_world.o: runtime/include/sr/config.h
 
-$(SIM_BIN)/sr_sim_arm: $(SIM_OBJ)/arm_main.o $(SIM_ARM_OBJS) $(LCM_LIB)
+$(SIM_BIN)/sr_sim_arm: $(SIM_OBJ)/arm_main.o $(SIM_OBJ)/plant_main.o $(SIM_ARM_OBJS) $(LCM_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(filter %.o,$^) $(SIM_LCM_LIBS) $(SIM_LIBS) -o $@
 
-$(SIM_BIN)/sr_sim: $(SIM_OBJ)/main.o $(SIM_PLANT_OBJS) $(SIM_WORLD_OBJS) $(LCM_LIB)
+$(SIM_BIN)/sr_sim: $(SIM_OBJ)/main.o $(SIM_OBJ)/plant_main.o $(SIM_PLANT_OBJS) $(SIM_WORLD_OBJS) \
+                  $(LCM_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(filter %.o,$^) $(SIM_LCM_LIBS) $(SIM_LIBS) -o $@
 
@@ -55,13 +58,14 @@ SIM_TEST_NAMES := test_diff_drive test_soccer_world test_dribbler test_plant
 SIM_ARM_TEST_NAMES := test_arm_world test_arm_plant
 SIM_ARM_TESTS   = $(addprefix $(SIM_TEST_OBJ)/,$(SIM_ARM_TEST_NAMES))
 SIM_TESTS       = $(addprefix $(SIM_TEST_OBJ)/,$(SIM_TEST_NAMES)) $(SIM_ARM_TESTS)
+SIM_TEST_HEADERS := $(wildcard $(SIM_TEST_DIR)/*.h)
 
-$(SIM_TEST_OBJ)/%: $(SIM_TEST_DIR)/%.c $(SIM_TEST_DIR)/sim_test.h $(SIM_PLANT_OBJS) $(SIM_WORLD_OBJS) $(SIM_HEADERS) $(LCM_LIB)
+$(SIM_TEST_OBJ)/%: $(SIM_TEST_DIR)/%.c $(SIM_TEST_HEADERS) $(SIM_PLANT_OBJS) $(SIM_WORLD_OBJS) $(SIM_HEADERS) $(LCM_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(SIM_CFLAGS) $< $(SIM_PLANT_OBJS) $(SIM_WORLD_OBJS) $(SIM_LCM_LIBS) \
 	    $(CMOCKA_LIBS) $(SIM_LIBS) -o $@
 
-$(SIM_ARM_TESTS): $(SIM_TEST_OBJ)/%: $(SIM_TEST_DIR)/%.c $(SIM_TEST_DIR)/sim_test.h $(SIM_ARM_OBJS) $(SIM_HEADERS) $(LCM_LIB)
+$(SIM_ARM_TESTS): $(SIM_TEST_OBJ)/%: $(SIM_TEST_DIR)/%.c $(SIM_TEST_HEADERS) $(SIM_ARM_OBJS) $(SIM_HEADERS) $(LCM_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(SIM_CFLAGS) $< $(SIM_ARM_OBJS) $(SIM_LCM_LIBS) $(CMOCKA_LIBS) $(SIM_LIBS) -o $@
 

@@ -19,6 +19,7 @@ extern "C" {
 /* Geometry shared with the runtime (docs/protocol.md). */
 #define SIM_SOCCER_DRIBBLER_OFFSET 0.34 /* held ball centre ahead of the robot centre [m] */
 #define SIM_SOCCER_CONTROL_PERIOD 0.01  /* one sim_soccer_step [s] */
+#define SIM_SOCCER_CONTROL_PERIOD_US 10000 /* the same in utime [us] */
 #define SIM_SOCCER_STEPS_PER_PERIOD 5   /* ODE steps per control period (500 Hz) */
 #define SIM_SOCCER_FIELD_HALF_LENGTH 9.0 /* lines at x = +-9 m */
 #define SIM_SOCCER_FIELD_HALF_WIDTH 6.0  /* lines at y = +-6 m */

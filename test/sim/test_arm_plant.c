@@ -1,92 +1,19 @@
-/* The arm plant over memq:// (in-process, no network): resets and epochs, lock-step,
- * malformed input, pause, the 1 Hz status, real time with a fake clock and its safe stop,
- * determinism over LCM, quit. */
-#include <setjmp.h>
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-
-#include <cmocka.h>
-
-#include <string.h>
-
+/* The arm plant over memq:// (in-process, no network; the harness is plant_test.h): resets
+ * and epochs, lock-step, malformed input, pause, the 1 Hz status, real time with a fake clock
+ * and its safe stop, determinism over LCM, quit. */
 #include "arm_plant.h"
-#include "sim_test.h"
 #include "srmsg_arm_cmd_t.h"
 #include "srmsg_arm_ctrl_t.h"
 #include "srmsg_arm_state_t.h"
 #include "srmsg_cmd_t.h"
-#include "srmsg_sim_status_t.h"
 
-#define MAX_STATES 512
-
-typedef struct fixture {
-    sim_arm_plant *plant;
-    lcm_t *lcm;
-    double clock; /* fake wall clock [s] */
-    srmsg_arm_state_t states[MAX_STATES];
-    int n_states;
-    srmsg_sim_status_t status;
-    int n_status;
-} fixture;
-
-static double fake_clock(void *ctx)
-{
-    return ((fixture *)ctx)->clock;
-}
-
-static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
-{
-    fixture *f = user;
-    (void)channel;
-    if (f->n_states < MAX_STATES &&
-        srmsg_arm_state_t_decode(rbuf->data, 0, (int)rbuf->data_size,
-                                 &f->states[f->n_states]) >= 0)
-        f->n_states++;
-}
-
-static void on_status(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
-{
-    fixture *f = user;
-    (void)channel;
-    if (srmsg_sim_status_t_decode(rbuf->data, 0, (int)rbuf->data_size, &f->status) >= 0)
-        f->n_status++;
-}
-
-static int setup(void **state)
-{
-    static fixture f;
-    memset(&f, 0, sizeof f);
-    sim_plant_config cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.lcm_url = "memq://";
-    cfg.suffix = "_T";
-    cfg.quiet = 1;
-    cfg.clock = fake_clock;
-    cfg.clock_ctx = &f;
-    f.plant = sim_arm_plant_create(&cfg);
-    if (!f.plant)
-        return -1;
-    f.lcm = sim_arm_plant_lcm(f.plant);
-    lcm_subscribe(f.lcm, "SR_STATE_ARM_T", on_state, &f);
-    lcm_subscribe(f.lcm, "SR_SIM_STATUS_ARM_T", on_status, &f);
-    *state = &f;
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    fixture *f = *state;
-    sim_arm_plant_destroy(f->plant);
-    return 0;
-}
-
-/* Handles every queued message (bounded). */
-static void pump(fixture *f)
-{
-    for (int i = 0; i < 64; i++)
-        assert_true(sim_arm_plant_spin(f->plant, 0.0) >= 0);
-}
+#define SIM_TEST_STATE_T srmsg_arm_state_t
+#define SIM_TEST_STATE_DECODE srmsg_arm_state_t_decode
+#define SIM_TEST_CTRL_T srmsg_arm_ctrl_t
+#define SIM_TEST_CTRL_PUBLISH srmsg_arm_ctrl_t_publish
+#define SIM_TEST_TAG "_ARM"
+#define SIM_TEST_CREATE sim_arm_plant_create
+#include "plant_test.h"
 
 static srmsg_arm_ctrl_t reset_msg(int32_t seq, int lockstep)
 {
@@ -100,18 +27,6 @@ static srmsg_arm_ctrl_t reset_msg(int32_t seq, int lockstep)
     m.q[1] = 0.3;
     m.qdot[0] = 0.4;
     return m;
-}
-
-static void send_ctrl(fixture *f, const srmsg_arm_ctrl_t *m)
-{
-    srmsg_arm_ctrl_t_publish(f->lcm, "SR_SIM_CTRL_ARM_T", m);
-    pump(f);
-}
-
-static void start_episode(fixture *f, const srmsg_arm_ctrl_t *m)
-{
-    f->n_states = 0;
-    send_ctrl(f, m);
 }
 
 static void send_cmd(fixture *f, int64_t tick, int32_t epoch, double t1, double t2,
@@ -128,10 +43,9 @@ static void send_cmd(fixture *f, int64_t tick, int32_t epoch, double t1, double 
     pump(f);
 }
 
-static const srmsg_arm_state_t *last_state(const fixture *f)
+static void send_plain_cmd(fixture *f, int64_t tick, int32_t epoch)
 {
-    assert_true(f->n_states > 0);
-    return &f->states[f->n_states - 1];
+    send_cmd(f, tick, epoch, 0.0, 10.0, 0);
 }
 
 static void reset_publishes_tick_zero_of_its_epoch(void **state)
@@ -161,14 +75,14 @@ static void lockstep_round_trip_advances_only_on_the_matching_command(void **sta
     srmsg_arm_ctrl_t m = reset_msg(12, 1);
     start_episode(f, &m);
     sim_plant_counters c0, c1;
-    sim_arm_plant_get_counters(f->plant, &c0);
+    sim_plant_get_counters(f->plant, &c0);
 
     send_cmd(f, 1, 12, 5.0, 11.0, 0);                                      /* wrong tick */
     send_cmd(f, 0, 11, 5.0, 11.0, 0);                                      /* wrong epoch */
     send_cmd(f, SRMSG_ARM_CMD_T_TICK_NONE, 12, 0.0, 0.0, SRMSG_ARM_CMD_T_FLAG_STOP);
     send_cmd(f, 0, 12, 0.0, 0.0, SRMSG_ARM_CMD_T_FLAG_STOP);
     assert_int_equal(f->n_states, 1);
-    sim_arm_plant_get_counters(f->plant, &c1);
+    sim_plant_get_counters(f->plant, &c1);
     assert_int_equal(c1.n_cmd_ignored - c0.n_cmd_ignored, 4);
     assert_int_equal(c1.n_cmd, c0.n_cmd);
 
@@ -184,7 +98,7 @@ static void lockstep_round_trip_advances_only_on_the_matching_command(void **sta
         send_cmd(f, t, 12, 5.0, 11.0, 0);
     assert_int_equal(f->n_states, 11);
     assert_int_equal(last_state(f)->tick, 10);
-    sim_arm_plant_get_counters(f->plant, &c1);
+    sim_plant_get_counters(f->plant, &c1);
     assert_int_equal(c1.n_cmd - c0.n_cmd, 10);
 }
 
@@ -194,7 +108,7 @@ static void malformed_messages_are_counted_and_dropped(void **state)
     srmsg_arm_ctrl_t m = reset_msg(13, 1);
     start_episode(f, &m);
     sim_plant_counters c0, c1;
-    sim_arm_plant_get_counters(f->plant, &c0);
+    sim_plant_get_counters(f->plant, &c0);
 
     uint8_t buf[256];
     srmsg_arm_cmd_t c;
@@ -219,7 +133,7 @@ static void malformed_messages_are_counted_and_dropped(void **state)
     op.op = 42;                           /* unknown op */
     send_ctrl(f, &op);
 
-    sim_arm_plant_get_counters(f->plant, &c1);
+    sim_plant_get_counters(f->plant, &c1);
     assert_int_equal(c1.n_malformed - c0.n_malformed, 8);
     assert_int_equal(c1.n_cmd, c0.n_cmd);
     assert_int_equal(f->n_states, 1); /* nothing advanced */
@@ -233,7 +147,7 @@ static void bad_resets_are_counted_and_ignored(void **state)
     srmsg_arm_ctrl_t good = reset_msg(14, 1);
     start_episode(f, &good);
     sim_plant_counters c0, c1;
-    sim_arm_plant_get_counters(f->plant, &c0);
+    sim_plant_get_counters(f->plant, &c0);
 
     srmsg_arm_ctrl_t bad = good;
     bad.seq = 99;
@@ -252,57 +166,11 @@ static void bad_resets_are_counted_and_ignored(void **state)
     bad.max_ticks = -1;
     send_ctrl(f, &bad);
 
-    sim_arm_plant_get_counters(f->plant, &c1);
+    sim_plant_get_counters(f->plant, &c1);
     assert_int_equal(c1.n_malformed - c0.n_malformed, 4);
     assert_int_equal(c1.n_reset, c0.n_reset);
-    assert_int_equal(sim_arm_plant_epoch(f->plant), 14);
+    assert_int_equal(sim_plant_epoch(f->plant), 14);
     assert_int_equal(f->n_states, 1);
-}
-
-static void pauses_after_max_ticks_and_on_request(void **state)
-{
-    fixture *f = *state;
-    srmsg_arm_ctrl_t m = reset_msg(15, 1);
-    m.max_ticks = 3;
-    start_episode(f, &m);
-    sim_plant_counters c0, c1;
-    sim_arm_plant_get_counters(f->plant, &c0);
-    for (int64_t t = 0; t < 5; t++)
-        send_cmd(f, t, 15, 0.0, 10.0, 0);
-    assert_int_equal(last_state(f)->tick, 3);
-    assert_true(sim_arm_plant_paused(f->plant));
-    assert_true(f->n_status >= 1);
-    assert_true(f->status.paused);
-    assert_int_equal(f->status.tick, 3);
-    assert_int_equal(f->status.epoch, 15);
-    assert_true(f->status.lockstep);
-    assert_int_equal(f->status.n_cmd, c0.n_cmd + 3);
-    sim_arm_plant_get_counters(f->plant, &c1);
-    assert_int_equal(c1.n_cmd_ignored - c0.n_cmd_ignored, 2);
-
-    m = reset_msg(16, 1);
-    start_episode(f, &m);
-    assert_false(sim_arm_plant_paused(f->plant));
-    send_cmd(f, 0, 16, 0.0, 10.0, 0);
-    int before = f->n_status;
-    srmsg_arm_ctrl_t pause = m;
-    pause.op = SRMSG_ARM_CTRL_T_OP_PAUSE;
-    send_ctrl(f, &pause);
-    assert_true(sim_arm_plant_paused(f->plant));
-    assert_int_equal(f->n_status, before + 1);
-    send_cmd(f, 1, 16, 0.0, 10.0, 0);
-    assert_int_equal(last_state(f)->tick, 1);
-}
-
-static void status_is_published_at_1_hz(void **state)
-{
-    fixture *f = *state;
-    int before = f->n_status;
-    f->clock += 1.01;
-    pump(f);
-    assert_int_equal(f->n_status, before + 1);
-    pump(f);
-    assert_int_equal(f->n_status, before + 1);
 }
 
 /* Real time: one tick per 10 ms of clock with the latest command; without commands for 5
@@ -354,10 +222,10 @@ static void realtime_stale_commands_bring_a_safe_stop(void **state)
     }
     assert_true(last_state(f)->qdot[1] > 0.05);
     sim_plant_counters c0, c1;
-    sim_arm_plant_get_counters(f->plant, &c0);
+    sim_plant_get_counters(f->plant, &c0);
     send_cmd(f, SRMSG_ARM_CMD_T_TICK_NONE, 3, 0.0, 0.0, SRMSG_ARM_CMD_T_FLAG_STOP);
     send_cmd(f, 5, 16, 20.0, 20.0, 0); /* another epoch: ignored */
-    sim_arm_plant_get_counters(f->plant, &c1);
+    sim_plant_get_counters(f->plant, &c1);
     assert_int_equal(c1.n_cmd - c0.n_cmd, 1);
     assert_int_equal(c1.n_cmd_ignored - c0.n_cmd_ignored, 1);
     for (int k = 0; k < 30; k++) {
@@ -405,18 +273,6 @@ static void episodes_over_lcm_are_deterministic(void **state)
     assert_true(fabs(episode_a[60].q[0] - episode_a[0].q[0]) > 0.05);
 }
 
-static void quit_ends_the_loop(void **state)
-{
-    fixture *f = *state;
-    srmsg_arm_ctrl_t m = reset_msg(21, 1);
-    m.op = SRMSG_ARM_CTRL_T_OP_QUIT;
-    srmsg_arm_ctrl_t_publish(f->lcm, "SR_SIM_CTRL_ARM_T", &m);
-    int rc = 1;
-    for (int i = 0; i < 10 && rc > 0; i++)
-        rc = sim_arm_plant_spin(f->plant, 0.0);
-    assert_int_equal(rc, 0);
-}
-
 /* Without a suffix the channels are the soccer ones with _ARM; the soccer names are not
  * listened to. */
 static void channels_carry_the_arm_suffix(void **state)
@@ -424,24 +280,19 @@ static void channels_carry_the_arm_suffix(void **state)
     (void)state;
     static fixture g;
     memset(&g, 0, sizeof g);
-    sim_plant_config cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.lcm_url = "memq://";
-    cfg.quiet = 1;
-    cfg.clock = fake_clock;
-    cfg.clock_ctx = &g;
-    sim_arm_plant *p = sim_arm_plant_create(&cfg);
+    sim_plant_config cfg = fixture_config(&g);
+    sim_plant *p = sim_arm_plant_create(&cfg);
     assert_non_null(p);
-    lcm_t *lcm = sim_arm_plant_lcm(p);
+    lcm_t *lcm = sim_plant_lcm(p);
     lcm_subscribe(lcm, "SR_STATE_ARM", on_state, &g);
     srmsg_arm_ctrl_t m = reset_msg(30, 1);
     srmsg_arm_ctrl_t_publish(lcm, "SR_SIM_CTRL", &m);
     for (int i = 0; i < 8; i++)
-        sim_arm_plant_spin(p, 0.0);
+        sim_plant_spin(p, 0.0);
     assert_int_equal(g.n_states, 0);
     srmsg_arm_ctrl_t_publish(lcm, "SR_SIM_CTRL_ARM", &m);
     for (int i = 0; i < 8; i++)
-        sim_arm_plant_spin(p, 0.0);
+        sim_plant_spin(p, 0.0);
     assert_int_equal(g.n_states, 1);
     srmsg_arm_cmd_t c;
     memset(&c, 0, sizeof c);
@@ -449,10 +300,10 @@ static void channels_carry_the_arm_suffix(void **state)
     srmsg_arm_cmd_t_publish(lcm, "SR_CMD", &c);
     srmsg_arm_cmd_t_publish(lcm, "SR_CMD_ARM", &c);
     for (int i = 0; i < 8; i++)
-        sim_arm_plant_spin(p, 0.0);
+        sim_plant_spin(p, 0.0);
     assert_int_equal(g.n_states, 2);
     assert_int_equal(g.states[1].tick, 1);
-    sim_arm_plant_destroy(p);
+    sim_plant_destroy(p);
     /* a suffix longer than the limit is refused */
     char longer[SIM_PLANT_MAX_SUFFIX + 2];
     memset(longer, 'x', sizeof longer - 1);

@@ -1,89 +1,18 @@
-/* The LCM plant loop over memq:// (in-process, no network): resets and epochs, lock-step,
- * malformed input, pause, quit, real time with a fake clock, and the profile perturbations. */
-#include <setjmp.h>
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-
-#include <cmocka.h>
-
-#include <string.h>
-
+/* The soccer plant over memq:// (in-process, no network; the harness is plant_test.h):
+ * resets and epochs, lock-step, malformed input, pause, quit, real time with a fake clock,
+ * and the profile perturbations. */
 #include "plant.h"
-#include "sim_test.h"
 #include "srmsg_cmd_t.h"
 #include "srmsg_sim_ctrl_t.h"
-#include "srmsg_sim_status_t.h"
 #include "srmsg_state_t.h"
 
-#define MAX_STATES 512
-
-typedef struct fixture {
-    sim_plant *plant;
-    lcm_t *lcm;
-    double clock;            /* fake wall clock [s] */
-    srmsg_state_t states[MAX_STATES];
-    int n_states;
-    srmsg_sim_status_t status;
-    int n_status;
-} fixture;
-
-static double fake_clock(void *ctx)
-{
-    return ((fixture *)ctx)->clock;
-}
-
-static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
-{
-    fixture *f = user;
-    (void)channel;
-    if (f->n_states < MAX_STATES &&
-        srmsg_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &f->states[f->n_states]) >= 0)
-        f->n_states++;
-}
-
-static void on_status(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
-{
-    fixture *f = user;
-    (void)channel;
-    if (srmsg_sim_status_t_decode(rbuf->data, 0, (int)rbuf->data_size, &f->status) >= 0)
-        f->n_status++;
-}
-
-static int setup(void **state)
-{
-    static fixture f;
-    memset(&f, 0, sizeof f);
-    sim_plant_config cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.lcm_url = "memq://";
-    cfg.suffix = "_T";
-    cfg.quiet = 1;
-    cfg.clock = fake_clock;
-    cfg.clock_ctx = &f;
-    f.plant = sim_plant_create(&cfg);
-    if (!f.plant)
-        return -1;
-    f.lcm = sim_plant_lcm(f.plant);
-    lcm_subscribe(f.lcm, "SR_STATE_T", on_state, &f);
-    lcm_subscribe(f.lcm, "SR_SIM_STATUS_T", on_status, &f);
-    *state = &f;
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    fixture *f = *state;
-    sim_plant_destroy(f->plant);
-    return 0;
-}
-
-/* Handles every queued message (bounded). */
-static void pump(fixture *f)
-{
-    for (int i = 0; i < 64; i++)
-        assert_true(sim_plant_spin(f->plant, 0.0) >= 0);
-}
+#define SIM_TEST_STATE_T srmsg_state_t
+#define SIM_TEST_STATE_DECODE srmsg_state_t_decode
+#define SIM_TEST_CTRL_T srmsg_sim_ctrl_t
+#define SIM_TEST_CTRL_PUBLISH srmsg_sim_ctrl_t_publish
+#define SIM_TEST_TAG ""
+#define SIM_TEST_CREATE sim_plant_create
+#include "plant_test.h"
 
 static srmsg_sim_ctrl_t reset_msg(int32_t seq, int lockstep)
 {
@@ -102,19 +31,6 @@ static srmsg_sim_ctrl_t reset_msg(int32_t seq, int lockstep)
     return m;
 }
 
-static void send_ctrl(fixture *f, const srmsg_sim_ctrl_t *m)
-{
-    srmsg_sim_ctrl_t_publish(f->lcm, "SR_SIM_CTRL_T", m);
-    pump(f);
-}
-
-/* A reset that starts a new episode: the recorded states start again with its tick 0. */
-static void start_episode(fixture *f, const srmsg_sim_ctrl_t *m)
-{
-    f->n_states = 0;
-    send_ctrl(f, m);
-}
-
 static void send_cmd(fixture *f, int64_t tick, int32_t epoch, double v, double omega,
                      int8_t flags)
 {
@@ -129,10 +45,9 @@ static void send_cmd(fixture *f, int64_t tick, int32_t epoch, double v, double o
     pump(f);
 }
 
-static const srmsg_state_t *last_state(const fixture *f)
+static void send_plain_cmd(fixture *f, int64_t tick, int32_t epoch)
 {
-    assert_true(f->n_states > 0);
-    return &f->states[f->n_states - 1];
+    send_cmd(f, tick, epoch, 0.3, 0.0, 0);
 }
 
 static void reset_publishes_tick_zero_of_its_epoch(void **state)
@@ -245,54 +160,6 @@ static void bad_resets_are_counted_and_ignored(void **state)
     assert_int_equal(f->n_states, 1);
 }
 
-static void pauses_after_max_ticks_and_on_request(void **state)
-{
-    fixture *f = *state;
-    srmsg_sim_ctrl_t m = reset_msg(15, 1);
-    m.max_ticks = 3;
-    start_episode(f, &m);
-    sim_plant_counters c0, c1;
-    sim_plant_get_counters(f->plant, &c0);
-    for (int64_t t = 0; t < 5; t++)
-        send_cmd(f, t, 15, 0.3, 0.0, 0);
-    assert_int_equal(last_state(f)->tick, 3);
-    assert_true(sim_plant_paused(f->plant));
-    assert_true(f->n_status >= 1);
-    assert_true(f->status.paused);
-    assert_int_equal(f->status.tick, 3);
-    assert_int_equal(f->status.epoch, 15);
-    assert_true(f->status.lockstep);
-    /* the status went out at the pause, with the counters of then */
-    assert_int_equal(f->status.n_cmd, c0.n_cmd + 3);
-    /* the commands for ticks 3 and 4 came after the pause */
-    sim_plant_get_counters(f->plant, &c1);
-    assert_int_equal(c1.n_cmd_ignored - c0.n_cmd_ignored, 2);
-
-    m = reset_msg(16, 1);
-    start_episode(f, &m);
-    assert_false(sim_plant_paused(f->plant));
-    send_cmd(f, 0, 16, 0.3, 0.0, 0);
-    int before = f->n_status;
-    srmsg_sim_ctrl_t pause = m;
-    pause.op = SRMSG_SIM_CTRL_T_OP_PAUSE;
-    send_ctrl(f, &pause);
-    assert_true(sim_plant_paused(f->plant));
-    assert_int_equal(f->n_status, before + 1);
-    send_cmd(f, 1, 16, 0.3, 0.0, 0);
-    assert_int_equal(last_state(f)->tick, 1);
-}
-
-static void status_is_published_at_1_hz(void **state)
-{
-    fixture *f = *state;
-    int before = f->n_status;
-    f->clock += 1.01;
-    pump(f);
-    assert_int_equal(f->n_status, before + 1);
-    pump(f);
-    assert_int_equal(f->n_status, before + 1);
-}
-
 static void realtime_steps_with_the_wall_clock_and_brakes_without_commands(void **state)
 {
     fixture *f = *state;
@@ -394,18 +261,6 @@ static void actuation_delay_applies_commands_late(void **state)
     assert_true(f->states[7].robot_v > 0.01);
 }
 
-static void quit_ends_the_loop(void **state)
-{
-    fixture *f = *state;
-    srmsg_sim_ctrl_t m = reset_msg(21, 1);
-    m.op = SRMSG_SIM_CTRL_T_OP_QUIT;
-    srmsg_sim_ctrl_t_publish(f->lcm, "SR_SIM_CTRL_T", &m);
-    int rc = 1;
-    for (int i = 0; i < 10 && rc > 0; i++)
-        rc = sim_plant_spin(f->plant, 0.0);
-    assert_int_equal(rc, 0);
-}
-
 /* Spins the plant, then delivers what it published on a publish-only instance (memq queues
  * it for the subscribers of that instance, which the plant does not listen to). */
 static void pump_split(sim_plant *p, lcm_t *out)
@@ -424,12 +279,7 @@ static void states_and_commands_on_their_own_instances(void **state)
     (void)state;
     static fixture g;
     memset(&g, 0, sizeof g);
-    sim_plant_config cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.lcm_url = "memq://";
-    cfg.quiet = 1;
-    cfg.clock = fake_clock;
-    cfg.clock_ctx = &g;
+    sim_plant_config cfg = fixture_config(&g);
 
     cfg.lcm_state_url = "memq://";
     cfg.lcm_cmd_url = NULL;

@@ -1,0 +1,329 @@
+/* The plant loop (see plant_loop.h and docs/simulator.md). */
+#include "plant_loop.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lcm_bus.h"
+#include "srmsg_sim_status_t.h"
+
+#define STATUS_PERIOD 1.0      /* [s] wall time between status messages */
+#define MAX_CATCH_UP_TICKS 5   /* real time: ticks run in one spin when late */
+#define CHANNEL_LEN (32 + SIM_PLANT_MAX_SUFFIX)
+
+struct sim_plant {
+    sim_plant_config cfg;
+    const sim_plant_domain *domain;
+    void *ctx;        /* the domain's state */
+    lcm_t *lcm;       /* lcm_url: SR_SIM_CTRL in, SR_SIM_STATUS out */
+    lcm_t *lcm_state; /* SR_STATE out: == lcm, or an instance that only publishes (no
+                         receive socket: LCM opens it on the first subscribe) */
+    lcm_t *lcm_cmd;   /* SR_CMD in: == lcm, or an instance of its own */
+    char ch_ctrl[CHANNEL_LEN], ch_cmd[CHANNEL_LEN], ch_state[CHANNEL_LEN],
+        ch_status[CHANNEL_LEN];
+
+    int have_world;  /* a reset was accepted */
+    int quit;
+
+    /* episode */
+    int32_t epoch;
+    int lockstep;
+    int paused;
+    int64_t max_ticks;
+
+    /* real time */
+    double latest_wall;    /* when the latched command arrived */
+    double tick_base_wall; /* wall time of tick 0 (moved when the plant fell behind) */
+
+    double reset_wall;
+    double next_status_wall;
+    sim_plant_counters counters;
+};
+
+static double now(const sim_plant *p)
+{
+    return p->cfg.clock(p->cfg.clock_ctx);
+}
+
+static int64_t current_tick(const sim_plant *p)
+{
+    return p->domain->tick(p->ctx);
+}
+
+static void log_line(const sim_plant *p, const char *what, const char *detail)
+{
+    if (!p->cfg.quiet)
+        fprintf(stderr, "%s: %s%s%s\n", p->domain->name, what, detail ? ": " : "",
+                detail ? detail : "");
+}
+
+/* ---- publishing ------------------------------------------------------------------------ */
+
+static void publish_state(sim_plant *p)
+{
+    if (p->domain->publish_state(p->ctx, p->lcm_state, p->ch_state, p->epoch) == 0)
+        p->counters.n_state++;
+}
+
+static void publish_status(sim_plant *p)
+{
+    srmsg_sim_status_t msg;
+    memset(&msg, 0, sizeof msg);
+    const int64_t tick = p->have_world ? current_tick(p) : 0;
+    const double wall = now(p) - p->reset_wall;
+    msg.utime = tick * p->domain->period_us;
+    msg.epoch = p->epoch;
+    msg.tick = tick;
+    msg.lockstep = (int8_t)(p->lockstep != 0);
+    msg.paused = (int8_t)(p->paused || !p->have_world);
+    msg.n_cmd = p->counters.n_cmd;
+    msg.n_cmd_ignored = p->counters.n_cmd_ignored;
+    msg.n_malformed = p->counters.n_malformed;
+    msg.realtime_factor =
+        (p->have_world && wall > 0.0) ? (double)tick * p->domain->period / wall : 0.0;
+    srmsg_sim_status_t_publish(p->lcm, p->ch_status, &msg);
+}
+
+/* ---- stepping ---------------------------------------------------------------------------- */
+
+static void pause_plant(sim_plant *p, const char *why)
+{
+    if (p->paused)
+        return;
+    p->paused = 1;
+    log_line(p, "paused", why);
+    publish_status(p);
+}
+
+static void advance(sim_plant *p, int stop)
+{
+    p->domain->step(p->ctx, stop);
+    publish_state(p);
+    if (p->max_ticks > 0 && current_tick(p) >= p->max_ticks)
+        pause_plant(p, "max_ticks reached");
+}
+
+static void run_realtime_ticks(sim_plant *p)
+{
+    if (!p->have_world || p->lockstep || p->paused)
+        return;
+    const double dt = p->domain->period;
+    for (int k = 0; k < MAX_CATCH_UP_TICKS && !p->paused; k++) {
+        const int64_t tick = current_tick(p);
+        const double due = p->tick_base_wall + (double)(tick + 1) * dt;
+        const double t = now(p);
+        if (t < due)
+            return;
+        if (t > due + MAX_CATCH_UP_TICKS * dt) {
+            /* Too far behind (machine stalled): resume from now instead of bursting. */
+            p->tick_base_wall = t - (double)(tick + 1) * dt;
+        }
+        /* watchdog: no fresh command, the domain's safe stop (like a real robot's) */
+        advance(p, t - p->latest_wall > SIM_PLANT_WATCHDOG_PERIODS * dt);
+    }
+}
+
+/* ---- handlers ---------------------------------------------------------------------------- */
+
+static void reset_plant(sim_plant *p, const sim_plant_ctrl *c)
+{
+    const char *why = NULL;
+    if (p->domain->reset(p->ctx, &why) != 0) {
+        p->counters.n_malformed++;
+        if (why)
+            log_line(p, "reset ignored", why);
+        return;
+    }
+    p->have_world = 1;
+    p->epoch = c->seq;
+    p->lockstep = c->lockstep;
+    p->paused = 0;
+    p->max_ticks = c->max_ticks;
+    p->reset_wall = now(p);
+    p->latest_wall = p->reset_wall;
+    p->tick_base_wall = p->reset_wall;
+    p->counters.n_reset++;
+    publish_state(p); /* tick 0 of the new epoch */
+}
+
+static void on_ctrl(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    sim_plant *p = user;
+    sim_plant_ctrl c;
+    (void)channel;
+    if (p->domain->decode_ctrl(p->ctx, rbuf->data, rbuf->data_size, &c) != 0) {
+        p->counters.n_malformed++;
+        return;
+    }
+    switch (c.op) {
+    case SIM_PLANT_OP_RESET:
+        reset_plant(p, &c);
+        break;
+    case SIM_PLANT_OP_PAUSE:
+        if (p->have_world)
+            pause_plant(p, "OP_PAUSE");
+        break;
+    case SIM_PLANT_OP_QUIT:
+        p->quit = 1;
+        log_line(p, "quit", NULL);
+        break;
+    default:
+        p->counters.n_malformed++;
+        break;
+    }
+}
+
+static void on_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    sim_plant *p = user;
+    sim_plant_cmd c;
+    (void)channel;
+    if (p->domain->decode_cmd(p->ctx, rbuf->data, rbuf->data_size, &c) != 0) {
+        p->counters.n_malformed++;
+        return;
+    }
+    if (!p->have_world || p->paused) {
+        p->counters.n_cmd_ignored++;
+        return;
+    }
+    if (p->lockstep) {
+        if (c.stop || c.epoch != p->epoch || c.tick != current_tick(p)) {
+            p->counters.n_cmd_ignored++;
+            return;
+        }
+        p->counters.n_cmd++;
+        p->domain->latch_cmd(p->ctx, 0);
+        advance(p, 0);
+        return;
+    }
+    /* Real time: the latest command of this epoch, or a stop from anyone, is applied. */
+    if (!c.stop && c.epoch != p->epoch) {
+        p->counters.n_cmd_ignored++;
+        return;
+    }
+    p->counters.n_cmd++;
+    p->domain->latch_cmd(p->ctx, c.stop);
+    p->latest_wall = now(p);
+}
+
+/* ---- lifecycle --------------------------------------------------------------------------- */
+
+sim_plant *sim_plant_create_domain(const sim_plant_config *cfg, const sim_plant_domain *domain)
+{
+    const char *suffix = cfg && cfg->suffix ? cfg->suffix : "";
+    if (strlen(suffix) > SIM_PLANT_MAX_SUFFIX)
+        return NULL;
+    sim_plant *p = calloc(1, sizeof *p);
+    if (!p)
+        return NULL;
+    p->domain = domain;
+    p->ctx = calloc(1, domain->ctx_size);
+    if (!p->ctx || domain->init(p->ctx) != 0) {
+        sim_plant_destroy(p);
+        return NULL;
+    }
+    if (cfg)
+        p->cfg = *cfg;
+    if (!p->cfg.clock)
+        p->cfg.clock = sim_monotonic_now;
+    const char *tag = domain->channel_tag;
+    snprintf(p->ch_ctrl, sizeof p->ch_ctrl, "SR_SIM_CTRL%s%s", tag, suffix);
+    snprintf(p->ch_cmd, sizeof p->ch_cmd, "SR_CMD%s%s", tag, suffix);
+    snprintf(p->ch_state, sizeof p->ch_state, "SR_STATE%s%s", tag, suffix);
+    snprintf(p->ch_status, sizeof p->ch_status, "SR_SIM_STATUS%s%s", tag, suffix);
+    if (sim_lcm_bus_open(p->cfg.lcm_url, p->cfg.lcm_state_url, p->cfg.lcm_cmd_url, &p->lcm,
+                         &p->lcm_state, &p->lcm_cmd) != 0) {
+        sim_plant_destroy(p);
+        return NULL;
+    }
+    /* Subscriptions live as long as the plant: never unsubscribe in a handler (liblcm
+       1.3.1 crashes then). */
+    if (!lcm_subscribe(p->lcm, p->ch_ctrl, on_ctrl, p) ||
+        !lcm_subscribe(p->lcm_cmd, p->ch_cmd, on_cmd, p)) {
+        sim_plant_destroy(p);
+        return NULL;
+    }
+    p->reset_wall = now(p);
+    p->next_status_wall = p->reset_wall + STATUS_PERIOD;
+    return p;
+}
+
+void sim_plant_destroy(sim_plant *p)
+{
+    if (!p)
+        return;
+    sim_lcm_bus_close(p->lcm, p->lcm_state, p->lcm_cmd);
+    if (p->ctx)
+        p->domain->destroy(p->ctx);
+    free(p->ctx);
+    free(p);
+}
+
+lcm_t *sim_plant_lcm(sim_plant *p)
+{
+    return p->lcm;
+}
+
+lcm_t *sim_plant_state_lcm(sim_plant *p)
+{
+    return p->lcm_state;
+}
+
+lcm_t *sim_plant_cmd_lcm(sim_plant *p)
+{
+    return p->lcm_cmd;
+}
+
+int sim_plant_spin(sim_plant *p, double timeout_s)
+{
+    if (p->quit)
+        return 0;
+    double t = now(p);
+    double wait = fmin(timeout_s, p->next_status_wall - t);
+    if (p->have_world && !p->lockstep && !p->paused) {
+        const double due =
+            p->tick_base_wall + (double)(current_tick(p) + 1) * p->domain->period;
+        wait = fmin(wait, due - t);
+    }
+    /* the control instance and, when it is another one, the command instance */
+    if (sim_lcm_bus_wait(p->lcm, p->lcm_cmd, wait) != 0)
+        return -1;
+
+    run_realtime_ticks(p);
+    t = now(p);
+    if (t >= p->next_status_wall) {
+        publish_status(p);
+        p->next_status_wall = t + STATUS_PERIOD;
+    }
+    return p->quit ? 0 : 1;
+}
+
+int sim_plant_run(sim_plant *p, volatile sig_atomic_t *stop)
+{
+    int rc = 1;
+    while (rc > 0 && !(stop && *stop))
+        rc = sim_plant_spin(p, 0.1);
+    return rc < 0 ? rc : 0;
+}
+
+void sim_plant_get_counters(const sim_plant *p, sim_plant_counters *out)
+{
+    *out = p->counters;
+}
+
+int32_t sim_plant_epoch(const sim_plant *p)
+{
+    return p->epoch;
+}
+
+int sim_plant_paused(const sim_plant *p)
+{
+    return p->paused;
+}
+
+const void *sim_plant_domain_ctx(const sim_plant *p, const sim_plant_domain *domain)
+{
+    return p->have_world && p->domain == domain ? p->ctx : NULL;
+}
