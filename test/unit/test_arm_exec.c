@@ -2,7 +2,8 @@
  * Hand-overs on the tick the post-condition holds, without stopping when the way-point
  * velocities are not zero and with a stop at each way-point with the default fill; events
  * (the measured start, the executed duration, refinement); the time limit and the reach's
- * own overrun; refused and rescued starts; NaN states; and the hold that keeps the arm up
+ * own overrun; refused and rescued starts (a way-point velocity lowered, a start velocity
+ * shifted); NaN states; and the hold that keeps the arm up
  * after the chain, on a failure and without a chain. */
 #include <math.h>
 #include <setjmp.h>
@@ -391,8 +392,10 @@ static void test_nan_state(void **state)
     assert_int_equal(r.events.n, 3);
 }
 
-/* A way-point velocity that no ramp reaches (1.5 rad/s after 0.1 rad from rest): the start
- * is refused with an event naming the action, and the arm holds. */
+/* A start that no way-point velocity rescues: the pan comes in at 1.5 rad/s 0.1 rad before
+ * a way-point, too fast to stop there (0.28 rad) and too fast to keep up the 1.5 rad/s
+ * asked of it for the 0.55 s the tilt needs, at any v1 and with any start shift within
+ * tol_v. The start is refused with an event naming the action, and the arm holds. */
 static void test_start_refused(void **state)
 {
     (void)state;
@@ -404,6 +407,7 @@ static void test_start_refused(void **state)
     const double vel[3][2] = {{0, 0}, {1.5, 0.0}, {0, 0}};
     make_chain(&chain, wp, 2, vel, SR_CHAIN_MODE_DEFAULT);
     arm_t arm = arm_at(0.0, 0.0);
+    arm.qd[PAN] = 1.5;
     run_chain(&chain, &cfg, &arm, &r);
     assert_int_equal(r.status, SR_E_RAMP_INFEASIBLE);
     assert_int_equal(r.end_tick, 0);
@@ -416,6 +420,109 @@ static void test_start_refused(void **state)
     assert_true(fabs(r.tau[0][TILT] - 11.0) < 0.5); /* the hold, at once */
     run_ticks(&arm, &r, 1, 100, false);
     assert_true(fabs(arm.q[0]) < 0.003 && fabs(arm.q[1]) < 0.003);
+}
+
+/* The reach of (start, requested goal) as the event reports it, v1 scaled by k: whether it
+ * plans. */
+static sr_status plan_event(const sr_exec_event_t *e, const double v1[2], double k)
+{
+    sr_reach_config_t rc;
+    sr_reach_config_default(&rc);
+    double p[8];
+    for (int i = 0; i < 8; ++i)
+        p[i] = e->param[i];
+    p[SR_REACH_P_V1_PAN] = k * v1[PAN];
+    p[SR_REACH_P_V1_TILT] = k * v1[TILT];
+    sr_reach_segment_t seg;
+    assert_int_equal(sr_reach_segment_from_params(&rc, p, &seg), SR_OK);
+    sr_reach_profile_t prof;
+    return sr_reach_profile_plan(&rc, &seg, &prof, NULL);
+}
+
+/* A way-point velocity that no ramp reaches from rest (1.5 rad/s after 0.1 rad; sqrt(2 a d)
+ * = 0.894): the reach lowers it, the largest factor that plans, and the chain runs to its
+ * end. The event reports the v1 executed, the chain keeps the value asked for, v1_clips
+ * counts the action, and the next action starts from the measured state. */
+static void test_v1_lowered(void **state)
+{
+    (void)state;
+    static sr_chain_t chain;
+    static run_t r;
+    sr_arm_exec_config_t cfg;
+    sr_arm_exec_config_default(&cfg);
+    const double wp[3][2] = {{0.0, 0.0}, {0.1, 0.3}, {0.5, 0.6}};
+    const double vel[3][2] = {{0, 0}, {1.5, 0.0}, {0, 0}};
+    make_chain(&chain, wp, 2, vel, SR_CHAIN_MODE_DEFAULT);
+    arm_t arm = arm_at(0.0, 0.0);
+    run_chain(&chain, &cfg, &arm, &r);
+    assert_int_equal(r.status, SR_DONE);
+    assert_int_equal(r.events.n, 2);
+    assert_int_equal(exec.v1_clips, 1);
+    assert_true(exec.v1_scale == 1.0); /* the last action: v1 = 0 as asked */
+    const sr_exec_event_t *e = &r.events.ev[0];
+    assert_int_equal(e->status, SR_OK);
+    /* as asked, the reach is infeasible; the v1 executed is s times it, s the largest */
+    const double v1[2] = {1.5, 0.0}, eps = ldexp(1.0, -SR_REACH_CLIP_BISECT);
+    assert_int_equal(plan_event(e, v1, 1.0), SR_E_RAMP_INFEASIBLE);
+    const double s = e->param[SR_REACH_P_V1_PAN] / 1.5;
+    assert_true(s > 0.5 && s < 1.0);
+    assert_true(e->param[SR_REACH_P_V1_PAN] == s * 1.5 && e->param[SR_REACH_P_V1_TILT] == 0.0);
+    assert_int_equal(plan_event(e, v1, s), SR_OK);
+    assert_true(plan_event(e, v1, s + eps) != SR_OK);
+    assert_true(fabs(e->param[SR_REACH_P_V1_PAN] - sqrt(0.8)) < 1e-6);
+    /* the arm passed the way-point at the v1 executed, and went on from the measured state */
+    const int64_t t = e->end_tick;
+    assert_true(fabs(r.q[t][PAN] - 0.1) <= SR_REACH_TOL_Q);
+    assert_true(fabs(r.qd[t][PAN] - e->param[SR_REACH_P_V1_PAN]) <= SR_REACH_TOL_V);
+    const sr_exec_event_t *e1 = &r.events.ev[1];
+    assert_true(e1->start_tick == t && e1->param[SR_REACH_P_V0_PAN] == r.qd[t][PAN]);
+    assert_true(e1->param[SR_REACH_P_V1_PAN] == 0.0);
+    /* the chain's value is unchanged */
+    double p[8];
+    assert_int_equal(sr_chain_params(&exec.chain, 0, p), SR_OK);
+    assert_true(p[SR_REACH_P_V1_PAN] == 1.5);
+    assert_int_equal(sr_chain_params(&exec.chain, 1, p), SR_OK);
+    assert_true(p[SR_REACH_P_V0_PAN] == 1.5);
+    /* a new chain starts counting anew */
+    assert_int_equal(sr_arm_exec_load(&exec, &chain), SR_OK);
+    assert_int_equal(exec.v1_clips, 0);
+}
+
+/* Both rescues in one start: the pan creeps towards a way-point a hair away (the start
+ * velocity shift), and the tilt is asked for 1.5 rad/s after 0.1 rad from rest. Not even
+ * v1 = 0 plans from the measured start, nor the requested v1 from any shift: the least
+ * shift at which v1 = 0 plans, then v1 lowered there. */
+static void test_shift_and_lower(void **state)
+{
+    (void)state;
+    static sr_chain_t chain;
+    static run_t r;
+    sr_arm_exec_config_t cfg;
+    sr_arm_exec_config_default(&cfg);
+    const double wp[2][2] = {{0.5, 0.0}, {0.5001, 0.1}};
+    const double vel[2][2] = {{0, 0}, {0, 1.5}};
+    make_chain(&chain, wp, 1, vel, SR_CHAIN_MODE_DEFAULT);
+    arm_t arm = arm_at(0.5, 0.0);
+    arm.qd[PAN] = 0.05;
+    run_chain(&chain, &cfg, &arm, &r);
+    assert_int_equal(r.status, SR_DONE);
+    assert_int_equal(r.events.n, 1);
+    const sr_exec_event_t *e = &r.events.ev[0];
+    assert_int_equal(e->status, SR_OK);
+    assert_true(e->param[SR_REACH_P_V0_PAN] == 0.05); /* as measured */
+    assert_true(exec.start_shift > 0.0 && exec.start_shift < 1.0);
+    assert_true(exec.v1_scale > 0.0 && exec.v1_scale < 1.0);
+    assert_int_equal(exec.v1_clips, 1);
+    assert_true(e->param[SR_REACH_P_V1_TILT] == exec.v1_scale * 1.5);
+    assert_true(e->param[SR_REACH_P_V1_PAN] == 0.0);
+    const sr_reach_joint_profile_t *p = &exec.ctl.prof.joint[PAN];
+    assert_true(p->v0 >= 0.0 && p->v0 < 0.05);
+    assert_true(exec.ctl.prof.joint[TILT].v1 == e->param[SR_REACH_P_V1_TILT]);
+    /* from rest the tilt reaches at most sqrt(2 a d) = sqrt(0.8) in 0.1 rad */
+    assert_true(e->param[SR_REACH_P_V1_TILT] < sqrt(0.8) + 1e-6 &&
+                e->param[SR_REACH_P_V1_TILT] > 0.8);
+    const int64_t t = e->end_tick;
+    assert_true(fabs(r.qd[t][TILT] - e->param[SR_REACH_P_V1_TILT]) <= SR_REACH_TOL_V);
 }
 
 /* A joint that does not move in a reach but was measured a hair from its way-point, still
@@ -679,6 +786,8 @@ int main(void)
         cmocka_unit_test(test_nan_state),
         cmocka_unit_test(test_start_refused),
         cmocka_unit_test(test_start_velocity_shift),
+        cmocka_unit_test(test_v1_lowered),
+        cmocka_unit_test(test_shift_and_lower),
         cmocka_unit_test(test_refinement),
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_lifecycle),

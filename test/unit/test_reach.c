@@ -571,6 +571,176 @@ static void test_infeasible(void **state)
     assert_int_equal(sr_reach_profile_plan(&cfg, &s, &p, NULL), SR_OK);
 }
 
+/* ---- lowering v1 (sr_reach_clip_v1) --------------------------------------------------- */
+
+/* The segment with v1 scaled by s; whether it plans. */
+static sr_status plan_v1_scaled(const sr_reach_segment_t *s, double k)
+{
+    sr_reach_segment_t x = *s;
+    for (int i = 0; i < 2; ++i)
+        x.v1[i] = k * s->v1[i];
+    sr_reach_profile_t p;
+    return sr_reach_profile_plan(&cfg, &x, &p, NULL);
+}
+
+/* What any lowered v1 satisfies: the segment as given but v1 = sc * v1, sc in [0, 1), the
+ * profile valid (check_profile), sc the largest by the bisection's resolution (sc + 2^-32
+ * does not plan), and v1 = 0 plans. */
+static void check_clipped(const sr_reach_segment_t *s, const sr_reach_segment_t *out, double sc,
+                          const char *what)
+{
+    const double eps = ldexp(1.0, -SR_REACH_CLIP_BISECT);
+    if (!(sc >= 0.0 && sc < 1.0))
+        fail_msg("%s: factor %.17g", what, sc);
+    for (int i = 0; i < 2; ++i)
+        if (out->q0[i] != s->q0[i] || out->v0[i] != s->v0[i] || out->vc[i] != s->vc[i]
+            || out->q1[i] != s->q1[i] || out->a[i] != s->a[i] || out->v1[i] != sc * s->v1[i])
+            fail_msg("%s: joint %d changed beyond v1 = s v1", what, i);
+    sr_reach_profile_t p;
+    assert_int_equal(sr_reach_profile_plan(&cfg, out, &p, NULL), SR_OK);
+    check_profile(&p, out, what);
+    if (plan_v1_scaled(s, sc + eps) == SR_OK)
+        fail_msg("%s: %.17g plans, %.17g + 2^-%d too", what, sc, sc, SR_REACH_CLIP_BISECT);
+    assert_int_equal(plan_v1_scaled(s, 0.0), SR_OK);
+}
+
+/* A segment that plans is kept bit for bit. A v1 the ramp cannot honour is lowered, both
+ * joints by one factor, to the bound the ramp gives by hand; a segment that no v1 rescues
+ * is refused as the plan refuses it, with nothing written. sr_reach_profile_plan and
+ * sr_reach_start keep refusing the segment as given. */
+static void test_clip_v1(void **state)
+{
+    (void)state;
+    sr_reach_segment_t out, before;
+    memset(&before, 0x5a, sizeof before);
+    double sc = -1.0;
+    sr_reach_t r;
+    sr_reach_profile_t p;
+    /* plans as given */
+    sr_reach_segment_t s = seg1(0, 0, 1, 0.8, 1.2, 4);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, &out, &sc), SR_OK);
+    assert_true(sc == 1.0);
+    assert_memory_equal(&out, &s, sizeof s);
+    /* v1 1.5 after 0.1 rad from rest: the ramp reaches at most sqrt(2 a d) = sqrt(0.8) */
+    s = seg1(0, 0, 0.1, 1.5, 1.2, 4);
+    assert_int_equal(sr_reach_profile_plan(&cfg, &s, &p, NULL), SR_E_RAMP_INFEASIBLE);
+    assert_int_equal(sr_reach_start(&r, &cfg, &s), SR_E_RAMP_INFEASIBLE);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, &out, &sc), SR_OK);
+    check_clipped(&s, &out, sc, "v1 not reachable");
+    if (!(fabs(out.v1[PAN] - sqrt(0.8)) < 1e-6))
+        fail_msg("v1 lowered to %.9f, the ramp reaches %.9f", out.v1[PAN], sqrt(0.8));
+    assert_int_equal(sr_reach_start(&r, &cfg, &out), SR_OK);
+    assert_true(r.prof.joint[PAN].v1 == out.v1[PAN]);
+    /* Both joints by one factor, the bound from the synchronisation: the tilt (0.1 rad,
+     * from 0.3 rad/s) cannot keep moving for the pan's second unless its ramps through
+     * zero fit, v0^2 + v1^2 <= 2 a d: v1 tilt at most sqrt(0.71). */
+    const double q0[2] = {-0.5, 0.0}, v0[2] = {0.0, 0.3}, q1[2] = {0.5, 0.1},
+                 v1[2] = {0.6, 0.85};
+    s = seg2(q0, v0, q1, v1, 1.2, 4);
+    assert_int_equal(sr_reach_profile_plan(&cfg, &s, &p, NULL), SR_E_RAMP_INFEASIBLE);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, &out, &sc), SR_OK);
+    check_clipped(&s, &out, sc, "synchronisation");
+    if (!(fabs(out.v1[TILT] - sqrt(0.71)) < 1e-6))
+        fail_msg("tilt v1 lowered to %.9f, the bound is %.9f", out.v1[TILT], sqrt(0.71));
+    assert_true(out.v1[PAN] == sc * 0.6 && out.v1[PAN] > 0.59);
+    /* in place */
+    sr_reach_segment_t in = s;
+    double sc2 = -1.0;
+    assert_int_equal(sr_reach_clip_v1(&cfg, &in, &in, &sc2), SR_OK);
+    assert_true(sc2 == sc);
+    assert_memory_equal(&in, &out, sizeof in);
+    /* Not even v1 = 0 plans: refused, nothing written. The tilt passes 0.05 rad at 1.2
+     * rad/s (0.18 rad to stop) and cannot take the pan's 2 s at speed; v0 1.5 needs 0.28
+     * rad to stop, and cannot run on at 1.5 for the 0.55 s the tilt needs for 0.3 rad. */
+    const double q0b[2] = {-1.0, 0.0}, v0b[2] = {0, 1.2}, q1b[2] = {1.0, 0.05},
+                 v1b[2] = {0, 1.2};
+    const double q0c[2] = {0.0, 0.0}, v0c[2] = {1.5, 0}, q1c[2] = {0.1, 0.3},
+                 v1c[2] = {1.5, 0};
+    const sr_reach_segment_t refused[] = {seg2(q0b, v0b, q1b, v1b, 1.2, 4),
+                                          seg2(q0c, v0c, q1c, v1c, 1.2, 4),
+                                          seg1(0, 1.5, 0.1, 0, 1.2, 4),
+                                          seg1(0.5, 0.5, 0.5, 0.5, 1.2, 4)};
+    for (size_t c = 0; c < sizeof refused / sizeof refused[0]; ++c) {
+        out = before;
+        sc = -1.0;
+        assert_int_equal(sr_reach_clip_v1(&cfg, &refused[c], &out, &sc), SR_E_RAMP_INFEASIBLE);
+        assert_int_equal(plan_v1_scaled(&refused[c], 0.0), SR_E_RAMP_INFEASIBLE);
+        assert_memory_equal(&out, &before, sizeof out);
+        assert_true(sc == -1.0);
+    }
+    /* Any other refusal as the plan gives it: no lowering of v1 for those. */
+    s = seg1(0, 0, 0.1, 1.6, 1.2, 4);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, &out, &sc), SR_E_LIMIT);
+    s = seg1(0, 0, 3.0, 0.5, 1.2, 4);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, &out, &sc), SR_E_JOINT_LIMIT);
+    s = seg1(0, 0, 0.1, NAN, 1.2, 4);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, &out, &sc), SR_E_NOT_FINITE);
+    sr_reach_config_t bad = cfg;
+    bad.kp = -1.0;
+    s = seg1(0, 0, 0.1, 1.5, 1.2, 4);
+    assert_int_equal(sr_reach_clip_v1(&bad, &s, &out, &sc), SR_E_CONFIG);
+    assert_memory_equal(&out, &before, sizeof out);
+    assert_int_equal(sr_reach_clip_v1(NULL, &s, &out, &sc), SR_E_ARG);
+    assert_int_equal(sr_reach_clip_v1(&cfg, NULL, &out, &sc), SR_E_ARG);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, NULL, &sc), SR_E_ARG);
+    assert_int_equal(sr_reach_clip_v1(&cfg, &s, &out, NULL), SR_E_ARG);
+}
+
+/* Property test: random segments of the letters' kind (v0 and v1 along the travel or 0,
+ * often short moves and fast way-points, where v1 does not fit). Every infeasible one is
+ * either lowered (check_clipped) or refused with v1 = 0 refused too. */
+static void test_clip_v1_property(void **state)
+{
+    (void)state;
+    const uint64_t seed = (uint64_t)env_long("SR_TEST_SEED", 20070410);
+    const long n = env_long("SR_TEST_CASES", 256);
+    uint64_t rs = seed;
+    long n_ok = 0, n_clipped = 0, n_refused = 0;
+    for (long c = 0; c < n; ++c) {
+        sr_reach_segment_t s;
+        for (int i = 0; i < 2; ++i) {
+            s.q0[i] = rng_uniform(&rs, -0.8, 0.8);
+            const double d = rng_uniform(&rs, -0.6, 0.6), dir = d < 0.0 ? -1.0 : 1.0;
+            s.q1[i] = s.q0[i] + d;
+            /* a hand-over: slightly backwards at most, as the post-condition allows */
+            s.v0[i] = (rng_next(&rs) % 4 == 0) ? 0.0 : dir * rng_uniform(&rs, -0.1, 1.5);
+            s.v1[i] = (rng_next(&rs) % 4 == 0) ? 0.0 : dir * rng_uniform(&rs, 0.0, 1.5);
+            s.vc[i] = cfg.v_cruise[i];
+            s.a[i] = cfg.accel[i];
+        }
+        char what[96];
+        snprintf(what, sizeof what, "seed %llu case %ld", (unsigned long long)seed, c);
+        sr_reach_segment_t out, before;
+        memset(&before, 0x5a, sizeof before);
+        out = before;
+        double sc = -1.0;
+        const sr_status plan = plan_v1_scaled(&s, 1.0);
+        const sr_status st = sr_reach_clip_v1(&cfg, &s, &out, &sc);
+        if (plan != SR_E_RAMP_INFEASIBLE) {
+            assert_int_equal(st, plan);
+            if (st == SR_OK) {
+                ++n_ok;
+                assert_true(sc == 1.0);
+                assert_memory_equal(&out, &s, sizeof s);
+            }
+            continue;
+        }
+        if (st == SR_OK) {
+            ++n_clipped;
+            check_clipped(&s, &out, sc, what);
+        } else {
+            ++n_refused;
+            if (st != SR_E_RAMP_INFEASIBLE || plan_v1_scaled(&s, 0.0) == SR_OK)
+                fail_msg("%s: refused (%d), but v1 = 0 plans", what, st);
+            assert_memory_equal(&out, &before, sizeof out);
+        }
+    }
+    /* every outcome occurs: about 60 % plan as given, 20 % lowered, 20 % refused */
+    if (n >= 64 && !(n_ok > n / 4 && n_clipped > n / 10 && n_refused > 0))
+        fail_msg("seed %llu: %ld as given, %ld lowered, %ld refused of %ld",
+                 (unsigned long long)seed, n_ok, n_clipped, n_refused, n);
+}
+
 /* NaN or inf anywhere in a segment, in the time of eval, the measured state or dt. */
 static void test_not_finite(void **state)
 {
@@ -940,6 +1110,67 @@ static void test_waypoint_sequence(void **state)
                  k * DT, t_planned, max_jump, min_speed);
 }
 
+/* The way-point sequence again, with velocities that the ramps cannot honour (the pan
+ * asked for 1.4 rad/s after 0.15 rad from rest, then for 1.5 rad/s after 0.2 rad): each
+ * reach is started from the measured state with v1 lowered (sr_reach_clip_v1), as the arm
+ * executor starts a chain's actions, and the sequence runs to its end, passing each
+ * way-point at the v1 executed. */
+static void test_waypoint_sequence_clipped(void **state)
+{
+    (void)state;
+    const double wp[][4] = {
+        /* q pan, q tilt, v pan, v tilt */
+        {-0.6, -0.2, 0.0, 0.0},
+        {-0.45, 0.3, 1.4, 0.4},
+        {-0.25, 0.5, 1.5, 0.0},
+        {0.6, 0.1, 0.0, 0.0},
+    };
+    const int n_wp = 4;
+    arm_t arm = arm_default();
+    arm.q[0] = wp[0][0];
+    arm.q[1] = wp[0][1];
+    sr_reach_t r;
+    int seg = 1, k = 0, n_lowered = 0;
+    double params[SR_REACH_N_PARAMS], scale[4] = {0, 0, 0, 0}, handover[4] = {0, 0, 0, 0};
+    sr_reach_segment_t s, run;
+    for (; k < 1000; ++k) {
+        if (k == 0 || sr_reach_post(&r, arm.q, arm.qd)) {
+            if (k > 0) {
+                handover[seg] = arm.qd[PAN];
+                if (++seg == n_wp)
+                    break;
+            }
+            sr_reach_start_params(arm.q, arm.qd, params);
+            for (int i = 0; i < 4; ++i)
+                params[SR_REACH_N_START + i] = wp[seg][i];
+            assert_int_equal(sr_reach_segment_from_params(&cfg, params, &s), SR_OK);
+            assert_int_equal(sr_reach_clip_v1(&cfg, &s, &run, &scale[seg]), SR_OK);
+            if (scale[seg] < 1.0) {
+                ++n_lowered;
+                assert_int_equal(sr_reach_start(&r, &cfg, &s), SR_E_RAMP_INFEASIBLE);
+                char what[32];
+                snprintf(what, sizeof what, "segment %d", seg);
+                check_clipped(&s, &run, scale[seg], what);
+            }
+            assert_int_equal(sr_reach_start(&r, &cfg, &run), SR_OK);
+        }
+        double tau[2];
+        assert_int_equal(sr_reach_step(&r, arm.q, arm.qd, DT, tau), SR_OK);
+        arm_step(&arm, tau);
+    }
+    assert_int_equal(seg, n_wp);
+    assert_post(&arm, &run, "last way-point");
+    /* The first two were lowered, below the ramp's bound from the hand-over (sqrt(2 a d)
+     * from rest: 1.095 rad/s), and the arm passed them at about that speed. */
+    assert_int_equal(n_lowered, 2);
+    assert_true(scale[1] > 0.5 && scale[1] * 1.4 < sqrt(1.2) + 1e-6);
+    assert_true(scale[2] > 0.5 && scale[2] < 1.0 && scale[3] == 1.0);
+    for (int w = 1; w <= 2; ++w)
+        if (!(fabs(handover[w] - scale[w] * wp[w][2]) <= SR_REACH_TOL_V))
+            fail_msg("way-point %d passed at %.3f rad/s, v1 executed %.3f", w, handover[w],
+                     scale[w] * wp[w][2]);
+}
+
 /* A plant that cannot follow (100x the inertia): SR_E_TIMEOUT once overrun has passed after
  * the profile's end, and the step refuses to go on. */
 static void test_timeout(void **state)
@@ -1026,6 +1257,8 @@ int main(void)
         cmocka_unit_test(test_synchronised),
         cmocka_unit_test(test_profile_property),
         cmocka_unit_test(test_infeasible),
+        cmocka_unit_test(test_clip_v1),
+        cmocka_unit_test(test_clip_v1_property),
         cmocka_unit_test(test_not_finite),
         cmocka_unit_test(test_joint_limits),
         cmocka_unit_test(test_params),
@@ -1033,6 +1266,7 @@ int main(void)
         cmocka_unit_test(test_closed_loop_wrong_model),
         cmocka_unit_test(test_closed_loop_torque_limited),
         cmocka_unit_test(test_waypoint_sequence),
+        cmocka_unit_test(test_waypoint_sequence_clipped),
         cmocka_unit_test(test_timeout),
         cmocka_unit_test(test_done_at_start),
         cmocka_unit_test(test_deterministic),

@@ -22,14 +22,27 @@
  *
  * Differences from sr_exec, because a reach can refuse to start where a soccer controller
  * cannot (sr_reach_profile_plan: a ramp that does not fit, a limit):
- *   - A start that fails ends the chain (FAILED, hold) with an event for that action
- *     (executed_duration 0, the refusal's status), so the failing action is reported.
- *   - A measured start velocity that makes the ramp infeasible (typically a joint that
+ *   - A way-point velocity v1 that the ramp cannot honour from the measured start (v1 not
+ *     reachable within the distance, or no room to slow the faster joint down to the
+ *     slower one's duration: SR_E_RAMP_INFEASIBLE) is lowered: both joints' v1 scaled
+ *     towards zero by one factor, the largest that plans to 2^-32 (sr_reach_clip_v1,
+ *     bisection).
+ *     The reach runs to that v1, and the event's param[6..7] are the v1 executed, so
+ *     logs and models see the velocities actually used; the chain's values are not
+ *     changed (the next action starts from the measured state anyway). The event has no
+ *     field for the clip: v1_scale is the factor of the current action (1: as
+ *     requested), v1_clips counts the chain's actions started with a lowered v1, and the
+ *     log says so (param[6..7] then differ from the values in exec->chain).
+ *   - A measured start velocity from which not even v1 = 0 plans (typically a joint that
  *     does not move in this reach: it ended the previous one within tol_v of rest but a
  *     hair from the way-point, too fast to stop there) is moved towards zero, by at most
- *     cfg.reach.tol_v per joint, the least fraction of that which plans (bisection); the
- *     PID takes up the difference. The event reports the measured start, start_shift the
+ *     cfg.reach.tol_v per joint, the least fraction of that which plans (bisection) with
+ *     the requested v1, or else with v1 = 0, after which v1 is lowered as above; the PID
+ *     takes up the difference. The event reports the measured start, start_shift the
  *     fraction taken.
+ *   - A start that still fails ends the chain (FAILED, hold) with an event for that action
+ *     (executed_duration 0, the refusal's status, the requested v1), so the failing action
+ *     is reported.
  *   - A state with NaN/inf is refused (SR_E_NOT_FINITE) and *cmd repeats the last
  *     command (nothing can be computed from it, and zero would drop the arm); the chain is
  *     left as it was.
@@ -37,7 +50,8 @@
  * Lifecycle: sr_arm_exec_config_default -> (edit) -> sr_arm_exec_init (validates) ->
  * [sr_arm_exec_set_models] -> sr_arm_exec_load per chain -> sr_arm_exec_step once per
  * control period. Fixed memory, no heap, bounded time (planning a reach bisects at most
- * 200 times, the start-velocity fallback at most SR_ARM_EXEC_START_BISECT + 2 more). */
+ * 200 times per joint; an action's start plans at most 2 (SR_REACH_CLIP_BISECT + 2) +
+ * 2 (SR_ARM_EXEC_START_BISECT + 1) + 1 times, 119 with the defaults). */
 #ifndef SR_ARM_EXEC_H
 #define SR_ARM_EXEC_H
 
@@ -102,6 +116,10 @@ typedef struct {
     sr_reach_t ctl;
     double start_shift;                      /* of the start velocity, the fraction of tol_v
                                                 taken (0: as measured) */
+    double v1_scale;                         /* of the current action's v1 (1: as requested,
+                                                less: lowered to plan) */
+    int32_t v1_clips;                        /* actions of the chain started with v1
+                                                lowered (reset by sr_arm_exec_load) */
     int64_t start_tick, start_us;
     sr_arm_exec_cmd_t last_cmd;
 

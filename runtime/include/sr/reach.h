@@ -10,6 +10,8 @@
  *
  * Lifecycle: sr_reach_config_default -> (edit) -> sr_reach_config_validate, then per segment
  * sr_reach_start (plans the profile, may reject it) and sr_reach_step once per control period.
+ * Starting from a chain, sr_reach_clip_v1 first lowers a way-point velocity v1 that the ramp
+ * cannot honour (the arm executor does).
  * No heap, bounded time, no clock: the step is given dt. */
 #ifndef SR_REACH_H
 #define SR_REACH_H
@@ -141,6 +143,20 @@ typedef struct {
  *   SR_E_JOINT_LIMIT   the profile overshoots a joint limit (v0 or v1 pointing away) */
 sr_status sr_reach_profile_plan(const sr_reach_config_t *cfg, const sr_reach_segment_t *seg,
                                 sr_reach_profile_t *prof, double *duration);
+
+/* A way-point velocity the ramp cannot honour, lowered: the policy of starting a reach
+ * from a chain (the arm executor; docs/reach.md, "Lowering v1"). If seg plans, *clipped =
+ * seg and *scale = 1. If the plan refuses it with SR_E_RAMP_INFEASIBLE but plans with
+ * v1 = 0, both joints' v1 are scaled by one factor s in [0, 1], found by
+ * SR_REACH_CLIP_BISECT halvings of [0, 1]: s plans and s + 2^-SR_REACH_CLIP_BISECT does
+ * not; *clipped = seg with v1 = s * seg->v1 (q0, v0, vc, a and q1 as given), *scale = s.
+ * Otherwise returns the plan's refusal of seg (SR_E_RAMP_INFEASIBLE when even v1 = 0 does
+ * not plan) and writes nothing. SR_E_ARG for a null argument. At most
+ * SR_REACH_CLIP_BISECT + 2 plans. sr_reach_profile_plan and sr_reach_start refuse such a
+ * segment as before. */
+#define SR_REACH_CLIP_BISECT 32
+sr_status sr_reach_clip_v1(const sr_reach_config_t *cfg, const sr_reach_segment_t *seg,
+                           sr_reach_segment_t *clipped, double *scale);
 
 /* The reference at time t >= 0 since the start; after a joint's end it continues from q1 at
  * v1 with zero acceleration. Any output may be NULL. SR_E_NOT_FINITE for a NaN/inf t,

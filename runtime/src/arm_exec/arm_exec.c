@@ -50,6 +50,8 @@ sr_status sr_arm_exec_init(sr_arm_exec_t *exec, const sr_arm_exec_config_t *cfg,
     exec->last_status = SR_OK;
     exec->index = -1;
     exec->start_shift = 0.0;
+    exec->v1_scale = 1.0;
+    exec->v1_clips = 0;
     exec->last_cmd = (sr_arm_exec_cmd_t){{0.0, 0.0}};
     exec->hold_anchored = false;
     sr_chain_reset(&exec->chain);
@@ -80,6 +82,7 @@ sr_status sr_arm_exec_load(sr_arm_exec_t *exec, const sr_chain_t *chain)
     exec->state = SR_EXEC_LOADED;
     exec->last_status = SR_OK;
     exec->index = -1;
+    exec->v1_clips = 0;
     sr_log_write(&exec->log, SR_LOG_INFO, "arm_exec: chain loaded");
     return SR_OK;
 }
@@ -162,38 +165,72 @@ static bool plans(const sr_reach_config_t *rc, const sr_reach_segment_t *seg)
     return sr_reach_profile_plan(rc, seg, &prof, NULL) == SR_OK;
 }
 
-/* Starts the reach of exec->params from the measured start; a start velocity that makes
- * the ramp infeasible is shifted as sr/arm_exec.h says. */
-static sr_status start_reach(sr_arm_exec_t *exec)
+/* The least shift of the measured start velocity v0 (bisection) at which seg plans with its
+ * v1 scaled by v1_scale (1: as requested, 0: at rest). On success seg->v0 is shifted by it
+ * (seg->v1 is left as requested) and *shift is the fraction; false, seg untouched, if even
+ * the full shift does not plan. SR_ARM_EXEC_START_BISECT + 1 plans. */
+static bool shift_to_plan(const sr_reach_config_t *rc, sr_reach_segment_t *seg,
+                          const double v0[SR_REACH_N_JOINTS], double v1_scale, double *shift)
 {
-    const sr_reach_config_t *rc = &exec->cfg.reach;
-    sr_reach_segment_t seg;
-    sr_status st = sr_reach_segment_from_params(rc, exec->params, &seg);
-    exec->start_shift = 0.0;
-    if (st == SR_OK)
-        st = sr_reach_start(&exec->ctl, rc, &seg);
-    if (st != SR_E_RAMP_INFEASIBLE)
-        return st;
-    const double v0[SR_REACH_N_JOINTS] = {seg.v0[0], seg.v0[1]};
-    shift_start(&seg, v0, rc->tol_v, 1.0);
-    if (!plans(rc, &seg))
-        return st; /* not a matter of the measurement */
+    sr_reach_segment_t trial = *seg;
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i)
+        trial.v1[i] = v1_scale * seg->v1[i];
+    shift_start(&trial, v0, rc->tol_v, 1.0);
+    if (!plans(rc, &trial))
+        return false;
     double ok = 1.0, bad = 0.0; /* plans at ok, not at bad */
     for (int k = 0; k < SR_ARM_EXEC_START_BISECT; ++k) {
         const double mid = bad + 0.5 * (ok - bad);
-        shift_start(&seg, v0, rc->tol_v, mid);
-        if (plans(rc, &seg))
+        shift_start(&trial, v0, rc->tol_v, mid);
+        if (plans(rc, &trial))
             ok = mid;
         else
             bad = mid;
     }
-    shift_start(&seg, v0, rc->tol_v, ok);
-    st = sr_reach_start(&exec->ctl, rc, &seg);
-    if (st == SR_OK) {
-        exec->start_shift = ok;
-        sr_log_write(&exec->log, SR_LOG_INFO, "arm_exec: start velocity shifted to plan");
+    shift_start(seg, v0, rc->tol_v, ok);
+    *shift = ok;
+    return true;
+}
+
+/* Starts the reach of exec->params from the measured start. A way-point velocity the ramp
+ * cannot honour is lowered (sr_reach_clip_v1); a start velocity from which not even v1 = 0
+ * plans is shifted, and v1 then lowered if need be (sr/arm_exec.h). On success
+ * exec->params[6..7] is the v1 executed. */
+static sr_status start_reach(sr_arm_exec_t *exec)
+{
+    const sr_reach_config_t *rc = &exec->cfg.reach;
+    sr_reach_segment_t seg, run;
+    double scale = 1.0, shift = 0.0;
+    exec->ctl.started = false; /* as a refused sr_reach_start leaves it */
+    exec->start_shift = 0.0;
+    exec->v1_scale = 1.0;
+    sr_status st = sr_reach_segment_from_params(rc, exec->params, &seg);
+    if (st == SR_OK)
+        st = sr_reach_clip_v1(rc, &seg, &run, &scale);
+    if (st == SR_E_RAMP_INFEASIBLE) {
+        /* Not even v1 = 0 plans from the measured start: a matter of the measurement, if a
+         * shift within tol_v makes it plan, at the requested v1 or else at rest. */
+        const double v0[SR_REACH_N_JOINTS] = {seg.v0[0], seg.v0[1]};
+        if (!shift_to_plan(rc, &seg, v0, 1.0, &shift) &&
+            !shift_to_plan(rc, &seg, v0, 0.0, &shift))
+            return st;
+        st = sr_reach_clip_v1(rc, &seg, &run, &scale);
     }
-    return st;
+    if (st == SR_OK)
+        st = sr_reach_start(&exec->ctl, rc, &run);
+    if (st != SR_OK)
+        return st;
+    exec->start_shift = shift;
+    exec->v1_scale = scale;
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i)
+        exec->params[SR_REACH_P_V1_PAN + i] = run.v1[i];
+    if (shift > 0.0)
+        sr_log_write(&exec->log, SR_LOG_INFO, "arm_exec: start velocity shifted to plan");
+    if (scale < 1.0) {
+        exec->v1_clips += 1;
+        sr_log_write(&exec->log, SR_LOG_INFO, "arm_exec: way-point velocity lowered to plan");
+    }
+    return SR_OK;
 }
 
 /* Binds action `index`'s start from s, refines, and starts its reach. exec->params holds

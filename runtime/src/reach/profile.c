@@ -208,6 +208,50 @@ sr_status sr_reach_profile_plan(const sr_reach_config_t *cfg, const sr_reach_seg
     return SR_OK;
 }
 
+/* The factor of v1 that sr_reach_clip_v1 tries: the segment with v1 = s * seg->v1. */
+static sr_status plan_scaled(const sr_reach_config_t *cfg, const sr_reach_segment_t *seg,
+                             double s, sr_reach_segment_t *out)
+{
+    *out = *seg;
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i)
+        out->v1[i] = s * seg->v1[i];
+    sr_reach_profile_t prof;
+    return sr_reach_profile_plan(cfg, out, &prof, NULL);
+}
+
+sr_status sr_reach_clip_v1(const sr_reach_config_t *cfg, const sr_reach_segment_t *seg,
+                           sr_reach_segment_t *clipped, double *scale)
+{
+    if (cfg == NULL || seg == NULL || clipped == NULL || scale == NULL)
+        return SR_E_ARG;
+    sr_reach_segment_t trial;
+    const sr_status st = plan_scaled(cfg, seg, 1.0, &trial);
+    if (st != SR_E_RAMP_INFEASIBLE) {
+        if (st == SR_OK) {
+            *clipped = trial; /* bit for bit seg: 1.0 * v1 == v1 */
+            *scale = 1.0;
+        }
+        return st;
+    }
+    sr_reach_segment_t best;
+    if (plan_scaled(cfg, seg, 0.0, &best) != SR_OK)
+        return st; /* not a matter of v1: refused as the plan refuses it */
+    /* best (at ok) plans, bad does not; the halvings of [0, 1] are exact (dyadic) */
+    double ok = 0.0, bad = 1.0;
+    for (int k = 0; k < SR_REACH_CLIP_BISECT; ++k) {
+        const double mid = ok + 0.5 * (bad - ok);
+        if (plan_scaled(cfg, seg, mid, &trial) == SR_OK) {
+            ok = mid;
+            best = trial;
+        } else {
+            bad = mid;
+        }
+    }
+    *clipped = best;
+    *scale = ok;
+    return SR_OK;
+}
+
 static void eval_joint(const sr_reach_joint_profile_t *o, double t, double *q, double *qd,
                        double *qdd)
 {
