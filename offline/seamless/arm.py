@@ -3,13 +3,13 @@
 A letter's way-points (seamless.letters, in joint space through the Eigen shim) become one
 chain of reach actions (sr/reach.h: q0, v0 | q1, v1 of both joints). The free parameters are
 the joint velocities at the interior way-points (the paper's). Their ranges come from the
-geometry, so that every choice is a feasible ramp (docs/arm.md):
+geometry (docs/arm.md):
 
 * a joint that keeps its direction through a way-point may pass it at a speed in
-  [0, min(v_max, sqrt(a d)) - tol_v] along that direction, d = min(d_in, d_out) - 2 tol_q
-  (d_in, d_out: the joint's distances of the segments before and after; a ramp at
-  acceleration a can then reach and leave that speed, and even rest in between, within
-  either segment, from any hand-over the reach's post-condition tolerates);
+  [0, min(v_max, sqrt(2 a min(d_in, d_out)))] along that direction (d_in, d_out: the
+  joint's distances of the segments before and after): reachable from rest within the
+  segment before, stoppable within the one after; what a pair of neighbours cannot do
+  together the runtime lowers at the action's start (sr_reach_clip_v1);
 * a joint that reverses or stands still there must pass at 0 (bound);
 * the arm rests at the last way-point (bound 0).
 
@@ -52,11 +52,13 @@ def way_point_ranges(path):
             if d_in * d_out <= 0.0:
                 r.append((0.0, 0.0))
                 continue
-            # The next reach starts from the measured state, which the post-condition
-            # leaves up to TOL_Q short of the way-point and TOL_V off its velocity: keep
-            # that margin, so that a ramp from any hand-over stays feasible.
-            d = min(abs(d_in), abs(d_out)) - 2.0 * TOL_Q
-            top = min(V_MAX, math.sqrt(ACCEL * d) if d > 0.0 else 0.0) - TOL_V
+            # Each velocity alone: reachable from rest within the segment before and
+            # stoppable within the one after. A pair of neighbours may still ask too much of
+            # the segment between them (v_k^2 + v_k+1^2 > 2 a d when the other joint makes
+            # it long): the runtime then lowers the way-point velocity at the action's start
+            # (sr_reach_clip_v1) instead of refusing; stopping stays possible, so no start
+            # is refused.
+            top = min(V_MAX, math.sqrt(2.0 * ACCEL * min(abs(d_in), abs(d_out))))
             if top <= 0.0:
                 r.append((0.0, 0.0))
                 continue

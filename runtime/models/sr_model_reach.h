@@ -3,11 +3,11 @@
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
  * generator: seamless.codegen 1, model ABI 1
  * data: arm_reach.lcmlog
- *   1101 rows, sha256 703587056c261580f7c4efb0456732c020368406c03358c31b51c11f23feee70
- * options: sha256 1dfa5f2e97b9c7447d9b46d5953b6bd73f84bf779e62d57339a8d121fdab7886
- *   {"action":"reach","action_type":4,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":true,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.009324723754169498,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["reach"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"reach"}
- * test MAE 0.0086 s on 367 held-out rows (fit on the other 734); these tables are fit on all 1101.
- * tree: 24 leaves, 47 nodes; features (reach): d_pan, d_tilt, u0_pan, u0_tilt, u1_pan, u1_tilt, d_max */
+ *   1101 rows, sha256 480909784400d1e2bca7014ceaef8fb07db58d851fd5c6d74a114da95b228b4e
+ * options: sha256 d3208479d3d4abba3716b86b5c68f35ab9cf0db41df9ea151575fbfc6047d0f4
+ *   {"action":"reach","action_type":4,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":true,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.013801305430623098,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["reach"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"reach"}
+ * test MAE 0.0152 s on 367 held-out rows (fit on the other 734); these tables are fit on all 1101.
+ * tree: 25 leaves, 49 nodes; features (reach): d_pan, d_tilt, u0_pan, u0_tilt, u1_pan, u1_tilt, d_max */
 
 #ifndef SR_MODEL_REACH_H
 #define SR_MODEL_REACH_H
@@ -24,8 +24,8 @@ extern "C" {
 
 #define SR_MODEL_REACH_ACTION_TYPE 4
 #define SR_MODEL_REACH_N_FEATURES 7
-#define SR_MODEL_REACH_N_NODES 47
-#define SR_MODEL_REACH_N_LEAVES 24
+#define SR_MODEL_REACH_N_NODES 49
+#define SR_MODEL_REACH_N_LEAVES 25
 
 extern const sr_model_t sr_model_reach;
 

@@ -40,16 +40,16 @@ def test_bad_letters_are_refused():
 
 
 def test_way_point_ranges_follow_the_joints_directions():
-    path = [(0.0, 0.0), (0.3, 0.0), (0.6, 0.3), (0.3, 0.6)]
+    path = [(0.0, 0.0), (0.1, 0.0), (0.2, 0.1), (0.1, 0.2)]
     r = arm.way_point_ranges(path)
     assert r[0] == r[-1] == [(0.0, 0.0), (0.0, 0.0)]
     (pan1, tilt1), (pan2, tilt2) = r[1], r[2]
-    top = math.sqrt(arm.ACCEL * (0.3 - 2 * arm.TOL_Q)) - arm.TOL_V
+    top = math.sqrt(2 * arm.ACCEL * 0.1)     # below V_MAX: reachable and stoppable
     assert pan1 == pytest.approx((0.0, top))      # pan keeps going +
     assert tilt1 == (0.0, 0.0)                    # tilt starts moving here
     assert pan2 == (0.0, 0.0)                     # pan reverses
     assert tilt2 == pytest.approx((0.0, top))     # tilt keeps going +
-    down = arm.way_point_ranges([(0.0, 0.0), (-0.3, 0.0), (-0.6, 0.0)])
+    down = arm.way_point_ranges([(0.0, 0.0), (-0.1, 0.0), (-0.2, 0.0)])
     assert down[1][0] == pytest.approx((-top, 0.0))
 
 
@@ -67,10 +67,10 @@ def test_chain_shares_way_points_and_leaves_the_velocities_free():
 
 
 def test_bound_velocities_must_lie_in_their_range():
-    path = [(0.0, 0.0), (0.3, 0.0), (0.6, 0.0)]
+    path = [(0.0, 0.0), (0.1, 0.0), (0.2, 0.0)]
     arm.chain(path, velocities={1: (0.5, 0.0)})
     with pytest.raises(ValueError, match="way-point 1 joint 0"):
-        arm.chain(path, velocities={1: (1.5, 0.0)})
+        arm.chain(path, velocities={1: (1.0, 0.0)})
     with pytest.raises(ValueError, match="2 to 9 way-points"):
         arm.chain([(0.0, 0.0)] * 10)
 
