@@ -1,14 +1,19 @@
 /* The Cortex-M4 image of `make cross`: the runtime core as a robot controller would link
- * it, with one executor (its refiner workspace included) in static memory, the shipped
- * models, and a refined soccer chain stepped on a fixed state. It is never run: it exists
+ * it, with one executor (its refiner workspace included) in static memory, the soccer
+ * robot's models (a robot links the models of its own actions, not the arm's), and a
+ * refined soccer chain stepped on a fixed state. It is never run: it exists
  * so that the linker keeps exactly what a deployment keeps, and its sizes are the figures
  * (runtime/cross/cross.mk). */
 #include <stddef.h>
 
 #include "sr/sr.h"
-#include "sr_models.h"
+#include "sr_model_approach_ball.h"
+#include "sr_model_dribble_ball.h"
 
 #define PI 3.14159265358979323846
+
+static const sr_model_t *const soccer_models[] = {&sr_model_approach_ball,
+                                                   &sr_model_dribble_ball};
 
 static sr_exec_t exec;
 static sr_model_registry_t models;
@@ -44,7 +49,8 @@ int main(void)
     if (st == SR_OK)
         st = sr_clock_init(&wall_clock, board_now_us, NULL);
     if (st == SR_OK)
-        st = sr_model_registry_init(&models, sr_models_all, SR_MODELS_COUNT);
+        st = sr_model_registry_init(&models, soccer_models,
+                                    (int32_t)(sizeof soccer_models / sizeof soccer_models[0]));
     if (st == SR_OK)
         st = sr_exec_init(&exec, &cfg, &plant_clock, NULL, NULL, NULL);
     if (st == SR_OK)
