@@ -24,16 +24,11 @@ import numpy as np
 from . import letters
 from .paths import import_lcm_types
 
-# sr/reach.h (the runtime's defaults): the 8-parameter reach ramps at ACCEL and cruises at
-# V_CRUISE; velocities at most V_MAX.
+# sr/reach.h (the runtime's defaults): the 8-parameter reach ramps at ACCEL [rad/s^2];
+# joint velocities at most V_MAX [rad/s].
 V_MAX = 1.5
-V_CRUISE = 1.2
 ACCEL = 4.0
-Q_LO, Q_HI = (-2.9, -1.4), (2.9, 1.4)
-TOL_Q, TOL_V = 0.02, 0.10      # the reach's post-condition (SR_REACH_TOL_Q, _TOL_V)
-ACTION_REACH = 4
-PARAM_NAMES = ("q_pan", "q_tilt", "v_pan", "v_tilt", "qg_pan", "qg_tilt", "vg_pan",
-               "vg_tilt")
+ACTION_REACH = 4               # action_t.ACTION_REACH
 # A stop at a way-point: the arm passes it slower than this (the joint-speed norm measured
 # at the hand-over, which starts the next action: its executed v0). The reach hands over
 # within 0.1 rad/s of the way-point velocity, so a "zero" hand-over still creeps.
@@ -56,8 +51,7 @@ def way_point_ranges(path):
             # stoppable within the one after. A pair of neighbours may still ask too much of
             # the segment between them (v_k^2 + v_k+1^2 > 2 a d when the other joint makes
             # it long): the runtime then lowers the way-point velocity at the action's start
-            # (sr_reach_clip_v1) instead of refusing; stopping stays possible, so no start
-            # is refused.
+            # (sr_reach_clip_v1) instead of refusing; stopping stays possible.
             top = min(V_MAX, math.sqrt(2.0 * ACCEL * min(abs(d_in), abs(d_out))))
             if top <= 0.0:
                 r.append((0.0, 0.0))
@@ -235,7 +229,7 @@ def babble(n_rows, seed, log_path, progress=True):
 
 # ---------------------------------------------------------------- the experiment
 
-def experiment(out_dir, letters_=None, json_out=False, figures=True, progress=True):
+def experiment(out_dir, letters_=None, figures=True, progress=True):
     """Table II, manipulation: every letter drawn in the three modes; paired tests of
     refined against the paper's baseline (zero velocities, default) and against greedy;
     the smoothness figures; Figure 6 as a PNG. Returns the result object."""

@@ -135,7 +135,7 @@ def _cmd_experiment(args):
         again = netns.reexec_inside()
         if again is not None:
             return again
-        res = arm.experiment(args.out or "build/experiment/arm", json_out=args.json,
+        res = arm.experiment(args.out or "build/experiment/arm",
                              figures=not args.no_figures, progress=not args.json)
         if args.json:
             print(json.dumps({k: v for k, v in res.items() if k != "runs"}, indent=2))

@@ -56,8 +56,9 @@ def make_plan(domain_path, problem_path, belief, symbols, timeout=10.0):
         raise bindings.BindingError(f"the plan has {len(steps)} steps over {len(names)} "
                                     f"symbols; a plan_t holds {bindings.MAX_STEPS} and "
                                     f"{bindings.MAX_SYMBOLS}")
-    msg_steps = tuple((table.operator(s.name).id, tuple(names.index(a) for a in s.args))
-                      for s in steps)
+    msg_steps = tuple((table.operator(s.name).id,
+                       tuple(names.index(a.lower()) for a in s.args))   # steps keep the
+                      for s in steps)                                   # files' spelling
     msg_links = []
     for lk in cp.links:
         if lk.consumer > len(steps):
@@ -134,7 +135,7 @@ def to_json(res):
         "problem": res.problem.name,
         "planning_time": round(res.planning_time, 4),
         "symbols": {n: {"type": res.problem.objects[n],
-                        **dict(zip(anchoring_coords(), map(_num, res.anchored.symbols[n])))}
+                        **dict(zip(bindings.COORDS, map(_num, res.anchored.symbols[n])))}
                     for n in names},
         "init": sorted(str(a) for a in res.problem.init),
         "plan": [str(s) for s in res.steps],
@@ -180,9 +181,6 @@ def to_json(res):
                                          "step": e.step}
     return out
 
-
-def anchoring_coords():
-    return ("x", "y", "phi", "v")
 
 
 # ---------------------------------------------------------------- the node on LCM
