@@ -1,6 +1,7 @@
 /* arm_exec: runs a chain of reaches without stopping between them, and holds the arm when
- * there is nothing to run (sr/arm_exec.h). The parts that do not depend on the controller,
- * the refinement, the prediction and the event, are sr_exec's own (exec/shared.h). */
+ * there is nothing to run (sr/arm_exec.h). The parts that do not depend on the controller
+ * (the load checks, the refinement and values as an action starts, the prediction, the
+ * time limit, the end of the chain, the event) are sr_exec's own (exec/shared.h). */
 #include "sr/arm_exec.h"
 
 #include <math.h>
@@ -64,20 +65,23 @@ sr_status sr_arm_exec_init(sr_arm_exec_t *exec, const sr_arm_exec_config_t *cfg,
 sr_status sr_arm_exec_set_models(sr_arm_exec_t *exec, const sr_model_registry_t *models,
                                  const sr_refine_opts_t *opts, const sr_clock_t *wall)
 {
-    if (exec == NULL || !exec->initialised || (wall != NULL && wall->now == NULL))
+    if (exec == NULL || !exec->initialised)
         return SR_E_ARG;
     return sr_exec_refiner_set_(&exec->refiner, models, opts, wall);
+}
+
+static bool is_reach(int32_t type)
+{
+    return type == SR_ACTIONS_REACH;
 }
 
 sr_status sr_arm_exec_load(sr_arm_exec_t *exec, const sr_chain_t *chain)
 {
     if (exec == NULL || chain == NULL)
         return SR_E_ARG;
-    if (!exec->initialised || !chain->valid || !chain->filled)
-        return SR_E_LIFECYCLE;
-    for (int32_t a = 0; a < chain->n_actions; ++a)
-        if (chain->actions[a].type != SR_ACTIONS_REACH)
-            return SR_E_ACTION_TYPE;
+    const sr_status st = sr_exec_check_load_(exec->initialised, chain, is_reach);
+    if (st != SR_OK)
+        return st;
     exec->chain = *chain;
     exec->state = SR_EXEC_LOADED;
     exec->last_status = SR_OK;
@@ -241,15 +245,11 @@ static sr_status start_action(sr_arm_exec_t *exec, int32_t index, const sr_arm_e
     const sr_chain_action_t *act = &exec->chain.actions[index];
     double start[SR_REACH_N_START];
     sr_status st = sr_reach_start_params(s->q, s->qdot, start);
-    if (st == SR_OK) {
-        sr_exec_refiner_run_(&exec->refiner, &exec->chain, index, start, &exec->log);
-        st = sr_chain_params(&exec->chain, index, exec->params);
-    }
-    if (st == SR_OK) {
-        for (int32_t i = 0; i < SR_REACH_N_START; ++i)
-            exec->params[i] = start[i];
+    if (st == SR_OK)
+        st = sr_exec_action_params_(&exec->refiner, &exec->chain, index, start, &exec->log,
+                                    exec->params);
+    if (st == SR_OK)
         st = start_reach(exec);
-    }
     exec->predicted = st == SR_OK ? sr_exec_refiner_predict_(&exec->refiner, act->type,
                                                              exec->params, act->n_params)
                                   : -1.0;
@@ -261,11 +261,7 @@ static sr_status start_action(sr_arm_exec_t *exec, int32_t index, const sr_arm_e
 
 static void emit(const sr_arm_exec_t *exec, int64_t tick, int64_t now_us, sr_status status)
 {
-    const sr_exec_action_view_t a = {
-        .chain = &exec->chain, .index = exec->index, .params = exec->params,
-        .predicted = exec->predicted, .dt = exec->cfg.dt, .start_tick = exec->start_tick,
-        .start_us = exec->start_us, .refiner = &exec->refiner};
-    sr_exec_emit_(exec->on_event, exec->event_ctx, &a, tick, now_us, status);
+    sr_exec_emit_(&SR_EXEC_ACTION_VIEW_(exec), tick, now_us, status);
 }
 
 /* The end of the chain or a failure: the hold begins where the arm is now. */
@@ -275,10 +271,10 @@ static sr_status finish(sr_arm_exec_t *exec, sr_exec_state state, sr_status stat
     exec->state = state;
     exec->last_status = status;
     exec->hold_anchored = false;
-    sr_log_write(&exec->log, state == SR_EXEC_DONE ? SR_LOG_INFO : SR_LOG_ERROR,
-                 state == SR_EXEC_DONE ? "arm_exec: chain done, holding" : sr_status_str(status));
+    const sr_status result =
+        sr_exec_chain_end_(&exec->log, state, status, "arm_exec: chain done, holding");
     (void)hold_step(exec, s, cmd); /* s is finite and the config valid: it cannot fail */
-    return state == SR_EXEC_DONE ? SR_DONE : status;
+    return result;
 }
 
 /* A holding state's step: the hold's command, and `result`. */
@@ -326,13 +322,10 @@ sr_status sr_arm_exec_step(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s, i
      * chain whose post-conditions all hold already ends on this tick. */
     for (int32_t pass = 0; pass <= exec->chain.n_actions; ++pass) {
         sr_arm_exec_cmd_t out;
-        const sr_status st = sr_reach_step(&exec->ctl, s->q, s->qdot, exec->cfg.dt, out.torque);
+        const sr_status st = sr_exec_action_outcome_(
+            sr_reach_step(&exec->ctl, s->q, s->qdot, exec->cfg.dt, out.torque), now,
+            exec->start_us, exec->cfg.action_time_limit);
         if (st == SR_OK) {
-            const double limit_us = exec->cfg.action_time_limit * 1e6;
-            if ((double)(now - exec->start_us) > limit_us) {
-                emit(exec, tick, now, SR_E_TIMEOUT);
-                return finish(exec, SR_EXEC_FAILED, SR_E_TIMEOUT, s, cmd);
-            }
             *cmd = out;
             exec->last_cmd = out;
             return SR_OK;

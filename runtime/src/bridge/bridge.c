@@ -49,12 +49,31 @@ static srmsg_plan_t rx_plan;
  * have_state is set). */
 static srmsg_state_t rx_last_state;
 
+/* An lcm-gen decoder takes the buffer (its length is an int)... */
+static bool decodable(const void *buf, const void *out, size_t len)
+{
+    return buf != NULL && out != NULL && len <= INT_MAX;
+}
+
+/* ... and its result n says it read the message whole: not truncated, nothing trailing. */
+static bool decoded_whole(int n, size_t len)
+{
+    return n >= 0 && (size_t)n == len;
+}
+
+/* SR_E_NOT_FINITE for NaN/inf in any of v. */
+static sr_status check_finite(const double *v, size_t n)
+{
+    for (size_t i = 0; i < n; ++i)
+        if (!isfinite(v[i]))
+            return SR_E_NOT_FINITE;
+    return SR_OK;
+}
+
 sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_msg_t *out)
 {
-    if (buf == NULL || out == NULL || len > INT_MAX)
-        return SR_E_DECODE;
-    const int n = srmsg_state_t_decode(buf, 0, (int)len, &rx_state);
-    if (n < 0 || (size_t)n != len)
+    if (!decodable(buf, out, len) ||
+        !decoded_whole(srmsg_state_t_decode(buf, 0, (int)len, &rx_state), len))
         return SR_E_DECODE;
     const srmsg_state_t *m = &rx_state;
     out->utime = m->utime;
@@ -68,18 +87,13 @@ sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_ms
     const double all[] = {m->robot_x, m->robot_y, m->robot_phi, m->robot_v, m->robot_omega,
                           m->wheel_speed[0], m->wheel_speed[1], m->ball_x, m->ball_y,
                           m->ball_vx, m->ball_vy};
-    for (size_t i = 0; i < SR_ARRAY_LEN(all); ++i)
-        if (!isfinite(all[i]))
-            return SR_E_NOT_FINITE;
-    return SR_OK;
+    return check_finite(all, SR_ARRAY_LEN(all));
 }
 
 sr_status sr_bridge_decode_arm_state(const void *buf, size_t len, sr_bridge_arm_state_msg_t *out)
 {
-    if (buf == NULL || out == NULL || len > INT_MAX)
-        return SR_E_DECODE;
-    const int n = srmsg_arm_state_t_decode(buf, 0, (int)len, &rx_arm_state);
-    if (n < 0 || (size_t)n != len)
+    if (!decodable(buf, out, len) ||
+        !decoded_whole(srmsg_arm_state_t_decode(buf, 0, (int)len, &rx_arm_state), len))
         return SR_E_DECODE;
     const srmsg_arm_state_t *m = &rx_arm_state;
     out->utime = m->utime;
@@ -91,18 +105,13 @@ sr_status sr_bridge_decode_arm_state(const void *buf, size_t len, sr_bridge_arm_
     }
     const double all[] = {m->q[0], m->q[1], m->qdot[0], m->qdot[1], m->torque[0],
                           m->torque[1], m->tool[0], m->tool[1], m->tool[2]};
-    for (size_t i = 0; i < SR_ARRAY_LEN(all); ++i)
-        if (!isfinite(all[i]))
-            return SR_E_NOT_FINITE;
-    return SR_OK;
+    return check_finite(all, SR_ARRAY_LEN(all));
 }
 
 sr_status sr_bridge_decode_chain(const void *buf, size_t len, sr_bridge_chain_msg_t *out)
 {
-    if (buf == NULL || out == NULL || len > INT_MAX)
-        return SR_E_DECODE;
-    const int n = srmsg_chain_t_decode(buf, 0, (int)len, &rx_chain);
-    if (n < 0 || (size_t)n != len)
+    if (!decodable(buf, out, len) ||
+        !decoded_whole(srmsg_chain_t_decode(buf, 0, (int)len, &rx_chain), len))
         return SR_E_DECODE;
     const srmsg_chain_t *m = &rx_chain;
     out->seq = m->seq;
@@ -143,10 +152,8 @@ static int32_t in_array(int32_t n, int32_t cap)
 
 sr_status sr_bridge_decode_plan(const void *buf, size_t len, sr_plan_t *out)
 {
-    if (buf == NULL || out == NULL || len > INT_MAX)
-        return SR_E_DECODE;
-    const int n = srmsg_plan_t_decode(buf, 0, (int)len, &rx_plan);
-    if (n < 0 || (size_t)n != len)
+    if (!decodable(buf, out, len) ||
+        !decoded_whole(srmsg_plan_t_decode(buf, 0, (int)len, &rx_plan), len))
         return SR_E_DECODE;
     const srmsg_plan_t *m = &rx_plan;
     memset(out, 0, sizeof *out);
@@ -271,6 +278,14 @@ static void set_state(sr_bridge_t *b, int8_t state, int64_t wall_us)
 {
     if (b->state == state)
         return;
+    b->state = state;
+    publish_status(b, wall_us);
+}
+
+/* As set_state, but the status goes out also when the state stays: a new chain, or a new
+ * refusal, is news in the same state. */
+static void announce_state(sr_bridge_t *b, int8_t state, int64_t wall_us)
+{
     b->state = state;
     publish_status(b, wall_us);
 }
@@ -467,32 +482,86 @@ static bool has_chain_for(const sr_bridge_t *b, int32_t epoch)
         || b->state == SRMSG_RUNTIME_STATUS_T_STATE_DONE;
 }
 
+/* A message that does not decode (st): counted in n_malformed, logged, dropped. */
+static sr_status dropped(sr_bridge_t *b, sr_status st, const char *what)
+{
+    b->n_malformed++;
+    sr_log_write(&b->log, SR_LOG_WARN, what);
+    return st;
+}
+
+/* An accepted state, of `tick` at plant time utime: counted, and the core's clock. */
+static void take_state(sr_bridge_t *b, int64_t utime, int64_t tick, int64_t wall_us)
+{
+    b->n_state++;
+    b->last_tick = tick;
+    b->wall_last_state_us = wall_us;
+    /* Plant time drives the core; a clock that went back (a new episode) restarts it. */
+    if (sr_clock_manual_set(&b->plant_time, utime) != SR_OK)
+        b->plant_time.now_us = utime;
+}
+
+/* Whether the chain answers an accepted state of `epoch`: states come again (STALE ends),
+ * and a chain loaded for its epoch starts on the first (READY -> RUNNING). */
+static bool chain_runs_on(sr_bridge_t *b, int32_t epoch, int64_t wall_us)
+{
+    const bool ours = epoch == b->chain_epoch;
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY && ours)
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
+    return b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING && ours;
+}
+
+/* The executor's step returned es: DONE at the end of the chain, FAILED on a failure
+ * (last_status says which); running otherwise. */
+static void chain_stepped(sr_bridge_t *b, sr_status es, int64_t wall_us)
+{
+    if (es == SR_DONE) {
+        b->last_status = SR_OK;
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_DONE, wall_us);
+    } else if (SR_FAILED(es)) {
+        b->last_status = es;
+        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_FAILED, wall_us);
+    }
+}
+
+/* A chain or plan that decoded but is refused (st): counted in n_malformed, whatever ran
+ * stops, IDLE (the planner wanted something else). */
+static void refuse(sr_bridge_t *b, sr_status st, int64_t wall_us)
+{
+    b->n_malformed++;
+    b->last_status = st;
+    exec_abort(b);
+    b->chain_seq = -1;
+    b->chain_epoch = -1;
+    sr_log_write(&b->log, SR_LOG_WARN, sr_status_str(st));
+    announce_state(b, SRMSG_RUNTIME_STATUS_T_STATE_IDLE, wall_us);
+}
+
+/* A chain (seq, epoch) loaded, or a plan waiting for that epoch's first state: READY. */
+static void ready(sr_bridge_t *b, int32_t seq, int32_t epoch, int64_t wall_us)
+{
+    b->chain_seq = seq;
+    b->chain_epoch = epoch;
+    b->last_status = SR_OK;
+    announce_state(b, SRMSG_RUNTIME_STATUS_T_STATE_READY, wall_us);
+}
+
 /* The one command for an accepted state: from the chain when one runs on its epoch, else
  * zero (flagged FLAG_STOP in await-plan mode, with a plan request on the first such state
  * of an epoch). */
 static void answer_state(sr_bridge_t *b, const sr_bridge_state_msg_t *m, int64_t wall_us)
 {
-    const bool ours = m->epoch == b->chain_epoch;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
-        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY && ours)
-        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
-
+    const bool runs = chain_runs_on(b, m->epoch, wall_us);
     sr_actions_cmd_t cmd = {0.0, 0.0};
     bool failed = false;
     b->last_state_running = false;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING && ours) {
+    if (runs) {
         const sr_status es = sr_exec_step(&b->exec, &m->state, m->tick, &cmd);
-        if (es == SR_DONE) {
-            b->last_status = SR_OK;
-            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_DONE, wall_us);
-        } else if (SR_FAILED(es)) {
-            b->last_status = es;
-            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_FAILED, wall_us);
-            failed = true;
-        } else {
-            b->last_state_running = true;
-        }
+        chain_stepped(b, es, wall_us);
+        failed = SR_FAILED(es);
+        b->last_state_running = es != SR_DONE && !failed;
     }
     const bool stop = b->await_plan && !has_chain_for(b, m->epoch);
     publish_cmd(b, m->tick, m->epoch, &cmd, stop ? SRMSG_CMD_T_FLAG_STOP : 0);
@@ -523,19 +592,11 @@ static sr_status make_chain(sr_bridge_t *b, const sr_plan_t *p, const sr_actions
 static void reject_plan(sr_bridge_t *b, const sr_plan_t *p, sr_status st, int64_t wall_us)
 {
     const int32_t epoch = p->epoch, seq = p->seq; /* p may be b->pending */
-    b->n_malformed++;
     b->n_plan_rejected++;
-    b->last_status = st;
-    sr_exec_abort(&b->exec);
-    b->chain_seq = -1;
-    b->chain_epoch = -1;
     b->chain_from_plan = false;
     b->plan_pending = false;
     b->last_state_running = false;
-    sr_log_write(&b->log, SR_LOG_WARN, sr_status_str(st));
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_IDLE)
-        publish_status(b, wall_us);
-    set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_IDLE, wall_us);
+    refuse(b, st, wall_us);
     request_plan(b, epoch, seq, st, b->plan_err.step, b->plan_err.link, wall_us);
 }
 
@@ -554,12 +615,7 @@ static sr_status load_plan(sr_bridge_t *b, const sr_plan_t *p, const sr_actions_
     b->n_chain++;
     b->chain_from_plan = true;
     b->plan_pending = false;
-    b->chain_seq = p->seq;
-    b->chain_epoch = p->epoch;
-    b->last_status = SR_OK;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY)
-        publish_status(b, wall_us); /* same state, new chain */
-    set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_READY, wall_us);
+    ready(b, p->seq, p->epoch, wall_us);
     return SR_OK;
 }
 
@@ -567,17 +623,9 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
 {
     sr_bridge_state_msg_t m;
     const sr_status st = sr_bridge_decode_state(buf, len, &m);
-    if (st != SR_OK) {
-        b->n_malformed++;
-        sr_log_write(&b->log, SR_LOG_WARN, "bridge: state dropped (malformed or not finite)");
-        return st;
-    }
-    b->n_state++;
-    b->last_tick = m.tick;
-    b->wall_last_state_us = wall_us;
-    /* Plant time drives the core; a clock that went back (a new episode) restarts it. */
-    if (sr_clock_manual_set(&b->plant_time, m.utime) != SR_OK)
-        b->plant_time.now_us = m.utime;
+    if (st != SR_OK)
+        return dropped(b, st, "bridge: state dropped (malformed or not finite)");
+    take_state(b, m.utime, m.tick, wall_us);
     b->last_state = m;
     b->have_state = true;
     rx_last_state = rx_state;
@@ -593,23 +641,12 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
  * the hold (anchored anew in each episode: the arm was reset elsewhere). */
 static void answer_arm_state(sr_bridge_t *b, const sr_bridge_arm_state_msg_t *m, int64_t wall_us)
 {
-    const bool ours = m->epoch == b->chain_epoch;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
-        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY && ours)
-        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
-
+    const bool runs = chain_runs_on(b, m->epoch, wall_us);
     sr_arm_exec_cmd_t cmd = {{0.0, 0.0}};
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING && ours) {
+    if (runs) {
         const sr_status es = sr_arm_exec_step(&b->arm, &m->joints, m->tick, &cmd);
         b->hold_epoch = m->epoch; /* after the chain its hold goes on in this episode */
-        if (es == SR_DONE) {
-            b->last_status = SR_OK;
-            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_DONE, wall_us);
-        } else if (SR_FAILED(es)) {
-            b->last_status = es;
-            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_FAILED, wall_us);
-        }
+        chain_stepped(b, es, wall_us);
     } else {
         if (m->epoch != b->hold_epoch) {
             sr_arm_exec_hold_reset(&b->arm);
@@ -624,67 +661,30 @@ static sr_status handle_arm_state(sr_bridge_t *b, const void *buf, size_t len, i
 {
     sr_bridge_arm_state_msg_t m;
     const sr_status st = sr_bridge_decode_arm_state(buf, len, &m);
-    if (st != SR_OK) {
-        b->n_malformed++;
-        sr_log_write(&b->log, SR_LOG_WARN, "bridge: arm state dropped (malformed or not finite)");
-        return st;
-    }
-    b->n_state++;
-    b->last_tick = m.tick;
-    b->wall_last_state_us = wall_us;
-    if (sr_clock_manual_set(&b->plant_time, m.utime) != SR_OK)
-        b->plant_time.now_us = m.utime;
+    if (st != SR_OK)
+        return dropped(b, st, "bridge: arm state dropped (malformed or not finite)");
+    take_state(b, m.utime, m.tick, wall_us);
     answer_arm_state(b, &m, wall_us);
-    return SR_OK;
-}
-
-/* SR_OK if every action of a chain is of the bridge's domain: soccer actions on SR_CHAIN,
- * reaches on SR_CHAIN_ARM; else SR_E_ACTION_TYPE. */
-static sr_status check_domain(const sr_bridge_t *b, const sr_chain_t *c)
-{
-    for (int32_t a = 0; a < c->n_actions; ++a) {
-        const int32_t type = c->actions[a].type;
-        if (b->domain == SR_BRIDGE_ARM ? type != SR_ACTIONS_REACH : !sr_actions_type_soccer(type))
-            return SR_E_ACTION_TYPE;
-    }
     return SR_OK;
 }
 
 static sr_status handle_chain(sr_bridge_t *b, const void *buf, size_t len, int64_t wall_us)
 {
     sr_status st = sr_bridge_decode_chain(buf, len, &b->rx_chain);
-    if (st == SR_E_DECODE) {
-        b->n_malformed++;
-        sr_log_write(&b->log, SR_LOG_WARN, "bridge: chain dropped (does not decode)");
-        return st;
-    }
+    if (st == SR_E_DECODE)
+        return dropped(b, st, "bridge: chain dropped (does not decode)");
+    /* A valid, filled chain loads unless an action is of the other domain: the executor
+     * refuses it (SR_E_ACTION_TYPE) and keeps what it had, which refuse() stops. */
     if (st == SR_OK)
-        st = check_domain(b, &b->rx_chain.chain);
+        st = exec_load(b, &b->rx_chain.chain);
     b->plan_pending = false;
     b->chain_from_plan = false;
     if (st != SR_OK) {
-        /* A real chain that is wrong: stop whatever ran, the planner wanted something else. */
-        b->n_malformed++;
-        b->last_status = st;
-        exec_abort(b);
-        b->chain_seq = -1;
-        b->chain_epoch = -1;
-        sr_log_write(&b->log, SR_LOG_WARN, sr_status_str(st));
-        if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_IDLE)
-            publish_status(b, wall_us);
-        set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_IDLE, wall_us);
+        refuse(b, st, wall_us);
         return st;
     }
-    const sr_status ls = exec_load(b, &b->rx_chain.chain);
-    if (ls != SR_OK)
-        return ls;
     b->n_chain++;
-    b->chain_seq = b->rx_chain.seq;
-    b->chain_epoch = b->rx_chain.epoch;
-    b->last_status = SR_OK;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY)
-        publish_status(b, wall_us); /* same state, new chain */
-    set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_READY, wall_us);
+    ready(b, b->rx_chain.seq, b->rx_chain.epoch, wall_us);
     return SR_OK;
 }
 
@@ -694,11 +694,8 @@ static sr_status handle_chain(sr_bridge_t *b, const void *buf, size_t len, int64
 static sr_status handle_plan(sr_bridge_t *b, const void *buf, size_t len, int64_t wall_us)
 {
     const sr_status ds = sr_bridge_decode_plan(buf, len, &b->rx_plan);
-    if (ds != SR_OK) {
-        b->n_malformed++;
-        sr_log_write(&b->log, SR_LOG_WARN, "bridge: plan dropped (does not decode)");
-        return ds;
-    }
+    if (ds != SR_OK)
+        return dropped(b, ds, "bridge: plan dropped (does not decode)");
     const sr_plan_t *p = &b->rx_plan;
     /* The planner node answers a repeated request with the plan it sent already: that
      * plan again must not restart the chain made from it. */
@@ -730,12 +727,7 @@ static sr_status handle_plan(sr_bridge_t *b, const void *buf, size_t len, int64_
     b->pending = *p;
     b->plan_pending = true;
     b->chain_from_plan = true;
-    b->chain_seq = p->seq;
-    b->chain_epoch = p->epoch;
-    b->last_status = SR_OK;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY)
-        publish_status(b, wall_us);
-    set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_READY, wall_us);
+    ready(b, p->seq, p->epoch, wall_us);
     return SR_OK;
 }
 

@@ -33,7 +33,7 @@ sr_status sr_exec_init(sr_exec_t *exec, const sr_config_t *cfg, const sr_clock_t
 sr_status sr_exec_set_models(sr_exec_t *exec, const sr_model_registry_t *models,
                              const sr_refine_opts_t *opts, const sr_clock_t *wall)
 {
-    if (exec == NULL || !exec->initialised || (wall != NULL && wall->now == NULL))
+    if (exec == NULL || !exec->initialised)
         return SR_E_ARG;
     return sr_exec_refiner_set_(&exec->refiner, models, opts, wall);
 }
@@ -42,11 +42,9 @@ sr_status sr_exec_load(sr_exec_t *exec, const sr_chain_t *chain)
 {
     if (exec == NULL || chain == NULL)
         return SR_E_ARG;
-    if (!exec->initialised || !chain->valid || !chain->filled)
-        return SR_E_LIFECYCLE;
-    for (int32_t a = 0; a < chain->n_actions; ++a)
-        if (!sr_actions_type_soccer(chain->actions[a].type))
-            return SR_E_ACTION_TYPE;
+    const sr_status st = sr_exec_check_load_(exec->initialised, chain, sr_actions_type_soccer);
+    if (st != SR_OK)
+        return st;
     exec->chain = *chain;
     exec->state = SR_EXEC_LOADED;
     exec->last_status = SR_OK;
@@ -81,15 +79,11 @@ static sr_status start_action(sr_exec_t *exec, int32_t index, const sr_actions_s
     const sr_chain_action_t *act = &exec->chain.actions[index];
     double start[SR_ACTIONS_N_START];
     sr_status st = sr_actions_start_params(act->type, s, start);
-    if (st == SR_OK) {
-        sr_exec_refiner_run_(&exec->refiner, &exec->chain, index, start, &exec->log);
-        st = sr_chain_params(&exec->chain, index, exec->params);
-    }
-    if (st == SR_OK) {
-        for (int32_t i = 0; i < SR_ACTIONS_N_START; ++i)
-            exec->params[i] = start[i];
+    if (st == SR_OK)
+        st = sr_exec_action_params_(&exec->refiner, &exec->chain, index, start, &exec->log,
+                                    exec->params);
+    if (st == SR_OK)
         st = sr_actions_start(&exec->ctl, &exec->cfg, act->type, exec->params, prev);
-    }
     exec->predicted = st == SR_OK ? sr_exec_refiner_predict_(&exec->refiner, act->type,
                                                              exec->params, act->n_params)
                                   : -1.0;
@@ -101,11 +95,7 @@ static sr_status start_action(sr_exec_t *exec, int32_t index, const sr_actions_s
 
 static void emit(const sr_exec_t *exec, int64_t tick, int64_t now_us, sr_status status)
 {
-    const sr_exec_action_view_t a = {
-        .chain = &exec->chain, .index = exec->index, .params = exec->params,
-        .predicted = exec->predicted, .dt = exec->cfg.dt, .start_tick = exec->start_tick,
-        .start_us = exec->start_us, .refiner = &exec->refiner};
-    sr_exec_emit_(exec->on_event, exec->event_ctx, &a, tick, now_us, status);
+    sr_exec_emit_(&SR_EXEC_ACTION_VIEW_(exec), tick, now_us, status);
 }
 
 static sr_status finish(sr_exec_t *exec, sr_exec_state state, sr_status status,
@@ -115,9 +105,7 @@ static sr_status finish(sr_exec_t *exec, sr_exec_state state, sr_status status,
     exec->last_status = status;
     *cmd = (sr_actions_cmd_t){0.0, 0.0};
     exec->last_cmd = *cmd;
-    sr_log_write(&exec->log, state == SR_EXEC_DONE ? SR_LOG_INFO : SR_LOG_ERROR,
-                 state == SR_EXEC_DONE ? "exec: chain done" : sr_status_str(status));
-    return state == SR_EXEC_DONE ? SR_DONE : status;
+    return sr_exec_chain_end_(&exec->log, state, status, "exec: chain done");
 }
 
 sr_status sr_exec_step(sr_exec_t *exec, const sr_actions_state_t *s, int64_t tick,
@@ -154,13 +142,9 @@ sr_status sr_exec_step(sr_exec_t *exec, const sr_actions_state_t *s, int64_t tic
      * chain whose post-conditions all hold already ends on this tick. */
     for (int32_t pass = 0; pass <= exec->chain.n_actions; ++pass) {
         sr_actions_cmd_t out;
-        const sr_status st = sr_actions_step(&exec->ctl, s, &out);
+        const sr_status st = sr_exec_action_outcome_(sr_actions_step(&exec->ctl, s, &out), now,
+                                                     exec->start_us, exec->cfg.action_time_limit);
         if (st == SR_OK) {
-            const double limit_us = exec->cfg.action_time_limit * 1e6;
-            if ((double)(now - exec->start_us) > limit_us) {
-                emit(exec, tick, now, SR_E_TIMEOUT);
-                return finish(exec, SR_EXEC_FAILED, SR_E_TIMEOUT, cmd);
-            }
             *cmd = out;
             exec->last_cmd = out;
             return SR_OK;

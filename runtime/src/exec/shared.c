@@ -1,4 +1,4 @@
-/* shared: refinement, prediction and events of both executors (shared.h). */
+/* shared: what both executors do alike (shared.h). */
 #include "shared.h"
 
 #include <stddef.h>
@@ -16,6 +16,8 @@ void sr_exec_refiner_init_(sr_exec_refiner_t *r)
 sr_status sr_exec_refiner_set_(sr_exec_refiner_t *r, const sr_model_registry_t *models,
                                const sr_refine_opts_t *opts, const sr_clock_t *wall)
 {
+    if (wall != NULL && wall->now == NULL)
+        return SR_E_ARG;
     sr_refine_opts_t o;
     if (opts != NULL)
         o = *opts;
@@ -30,8 +32,30 @@ sr_status sr_exec_refiner_set_(sr_exec_refiner_t *r, const sr_model_registry_t *
     return SR_OK;
 }
 
-void sr_exec_refiner_run_(sr_exec_refiner_t *r, sr_chain_t *chain, int32_t index,
-                          const double start[SR_ACTIONS_N_START], const sr_log_t *log)
+double sr_exec_refiner_predict_(const sr_exec_refiner_t *r, int32_t type, const double *params,
+                                int32_t n_params)
+{
+    sr_model_result_t pr;
+    if (r->models != NULL && sr_model_predict(r->models, type, params, n_params, &pr) == SR_OK)
+        return pr.duration;
+    return -1.0;
+}
+
+sr_status sr_exec_check_load_(bool initialised, const sr_chain_t *chain,
+                              bool (*runs)(int32_t type))
+{
+    if (!initialised || !chain->valid || !chain->filled)
+        return SR_E_LIFECYCLE;
+    for (int32_t a = 0; a < chain->n_actions; ++a)
+        if (!runs(chain->actions[a].type))
+            return SR_E_ACTION_TYPE;
+    return SR_OK;
+}
+
+/* Refines the chain's free values for action `index` from the measured start (greedy and
+ * refined mode; nothing in default mode). */
+static void refiner_run(sr_exec_refiner_t *r, sr_chain_t *chain, int32_t index,
+                        const double start[SR_ACTIONS_N_START], const sr_log_t *log)
 {
     r->result = (sr_refine_result_t){.evals = 0};
     r->problem.n_vars = 0;
@@ -53,19 +77,40 @@ void sr_exec_refiner_run_(sr_exec_refiner_t *r, sr_chain_t *chain, int32_t index
     }
 }
 
-double sr_exec_refiner_predict_(const sr_exec_refiner_t *r, int32_t type, const double *params,
-                                int32_t n_params)
+sr_status sr_exec_action_params_(sr_exec_refiner_t *r, sr_chain_t *chain, int32_t index,
+                                 const double start[SR_ACTIONS_N_START], const sr_log_t *log,
+                                 double params[SR_MAX_PARAMS_PER_ACTION])
 {
-    sr_model_result_t pr;
-    if (r->models != NULL && sr_model_predict(r->models, type, params, n_params, &pr) == SR_OK)
-        return pr.duration;
-    return -1.0;
+    refiner_run(r, chain, index, start, log);
+    const sr_status st = sr_chain_params(chain, index, params);
+    if (st != SR_OK)
+        return st;
+    for (int32_t i = 0; i < SR_ACTIONS_N_START; ++i)
+        params[i] = start[i];
+    return SR_OK;
 }
 
-void sr_exec_emit_(sr_exec_event_fn on_event, void *ctx, const sr_exec_action_view_t *a,
-                   int64_t end_tick, int64_t end_us, sr_status status)
+sr_status sr_exec_action_outcome_(sr_status ctl, int64_t now_us, int64_t start_us,
+                                  double time_limit_s)
 {
-    if (on_event == NULL)
+    if (ctl != SR_OK)
+        return ctl;
+    const double limit_us = time_limit_s * 1e6;
+    return (double)(now_us - start_us) > limit_us ? SR_E_TIMEOUT : SR_OK;
+}
+
+sr_status sr_exec_chain_end_(const sr_log_t *log, sr_exec_state state, sr_status status,
+                             const char *done_msg)
+{
+    const bool done = state == SR_EXEC_DONE;
+    sr_log_write(log, done ? SR_LOG_INFO : SR_LOG_ERROR, done ? done_msg : sr_status_str(status));
+    return done ? SR_DONE : status;
+}
+
+void sr_exec_emit_(const sr_exec_action_view_t *a, int64_t end_tick, int64_t end_us,
+                   sr_status status)
+{
+    if (a->on_event == NULL)
         return;
     const sr_chain_action_t *act = &a->chain->actions[a->index];
     const sr_exec_refiner_t *r = a->refiner;
@@ -97,5 +142,5 @@ void sr_exec_emit_(sr_exec_event_fn on_event, void *ctx, const sr_exec_action_vi
         ev.is_free[i] = act->params[i].is_free;
         ev.param[i] = a->params[i];
     }
-    on_event(ctx, &ev);
+    a->on_event(a->event_ctx, &ev);
 }
