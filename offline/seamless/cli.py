@@ -302,7 +302,8 @@ def _parser():
     bi.set_defaults(func=_cmd_bindings)
 
     x = verbs.add_parser("experiment", help="Table II: greedy against refined (and default) "
-                         "on random scenarios, an oracle, Figures 1 and 3")
+                         "on random scenarios, an oracle, Figures 1 and 3; --domain arm: "
+                         "every letter, Figure 6")
     x.add_argument("--domain", choices=["soccer", "arm"], default="soccer",
                    help="soccer: random scenarios; arm: every letter of the stroke font "
                    "(A-Z), zero velocities at the way-points against refinement")
