@@ -108,9 +108,19 @@ def world_path(problem_path):
     return p.with_name(p.stem + ".world.json")
 
 
+def task_world(problem_path, goal=None, world=None):
+    """(Belief, symbols) of a problem's world file (`world`, default PROBLEM.world.json),
+    with the task's goal pose (x, y, phi), when given, as the symbol `goalpose`: a scenario
+    names the goal, the world file the rest."""
+    belief, symbols = load_world(world or world_path(problem_path))
+    if goal is not None:
+        symbols["goalpose"] = (float(goal[0]), float(goal[1]), float(goal[2]), 0.0)
+    return belief, symbols
+
+
 # ---------------------------------------------------------------- per domain
 
-def _nearest(belief, names, coords, kind):
+def _nearest(belief, names, coords):
     best = min(names, key=lambda n: math.hypot(coords[n][0] - belief.x,
                                                coords[n][1] - belief.y))
     d = math.hypot(coords[best][0] - belief.x, coords[best][1] - belief.y)
@@ -142,7 +152,7 @@ def _by_position(problem, belief, symbols, kind):
     if missing:
         raise AnchoringError(f"the world gives no coordinates for {kind} {missing[0]}")
     coords = dict(symbols)
-    best, d = _nearest(belief, names, coords, kind)
+    best, d = _nearest(belief, names, coords)
     if d > AT_TOLERANCE:
         raise AnchoringError(f"the robot at ({belief.x:.2f}, {belief.y:.2f}) is at no "
                              f"{kind}: the nearest, {best}, is {d:.2f} m away (at most "
@@ -164,7 +174,7 @@ def _kitchen(problem, belief, symbols):
     names = sorted(n for n, t in problem.objects.items() if t == "place")
     others = [n for n in names if n != "start"]
     if others:
-        best, d = _nearest(belief, others, symbols, "place")
+        best, d = _nearest(belief, others, symbols)
         if d <= AT_TOLERANCE or "start" not in problem.objects:
             return _by_position(problem, belief, symbols, "place")
     for n, t in problem.objects.items():

@@ -283,6 +283,28 @@ def experiment(out_dir, letters_=None, figures=True, progress=True):
     return result
 
 
+def text_report(res):
+    """The experiment's result as the text `seamless experiment --domain arm` prints."""
+    lines = [f"Table II, manipulation (simulated PowerCube-like arm): {res['n_succeeded']} of "
+             f"{res['n_letters']} letters drawn in every mode"]
+    for key, label in (("refined_vs_default", "refined vs zero velocities (paper's baseline)"),
+                       ("refined_vs_greedy", "refined vs greedy"),
+                       ("greedy_vs_default", "greedy vs zero velocities")):
+        st = res[key]
+        if st["n"] == 0:
+            continue
+        lines.append(f"  {label:<46} {st['mean_base']:.3f} s -> {st['mean_new']:.3f} s: "
+                     f"{st['mean_improvement'] * 100:5.1f} % per letter, "
+                     f"{st['improvement_of_means'] * 100:5.1f} % of the means, "
+                     f"p = {st['p_ttest']:.2g} (Wilcoxon {st['p_wilcoxon']:.2g})")
+    for m, sm in res["smoothness"].items():
+        lines.append(f"  {m:<8} stops at way-points {sm['stops']}/{sm['interior_way_points']}, "
+                     f"integrated squared jerk median {sm['median_squared_jerk']:.3g} "
+                     "rad^2/s^5")
+    lines.append("  paper: 4 letters, 5.7 %, p = 0.08")
+    return "\n".join(lines)
+
+
 def figure6(path, runs, names):
     """The paper's Figure 6: joint-space paths without (default) and with refinement."""
     import matplotlib

@@ -145,8 +145,7 @@ def plan_latency(n=PLAN_EPISODES):
                 lat.append(r["plan"]["request_to_first_command"])
                 to_plan.append(r["plan"]["request_to_plan"])
     belief = anchoring.Belief.from_scenario(sc)
-    _, symbols = anchoring.load_world(anchoring.world_path(sc.plan.problem_path))
-    symbols["goalpose"] = (sc.goal.x, sc.goal.y, sc.goal.phi, 0.0)
+    _, symbols = anchoring.task_world(sc.plan.problem_path, (sc.goal.x, sc.goal.y, sc.goal.phi))
     alone = []
     for _ in range(n):
         res = plan_node.make_plan(sc.plan.domain_path, sc.plan.problem_path, belief, symbols)

@@ -107,27 +107,6 @@ def _cmd_models(args):
     return 0
 
 
-def _arm_report(res):
-    lines = [f"Table II, manipulation (simulated PowerCube-like arm): {res['n_succeeded']} of "
-             f"{res['n_letters']} letters drawn in every mode"]
-    for key, label in (("refined_vs_default", "refined vs zero velocities (paper's baseline)"),
-                       ("refined_vs_greedy", "refined vs greedy"),
-                       ("greedy_vs_default", "greedy vs zero velocities")):
-        st = res[key]
-        if st["n"] == 0:
-            continue
-        lines.append(f"  {label:<46} {st['mean_base']:.3f} s -> {st['mean_new']:.3f} s: "
-                     f"{st['mean_improvement'] * 100:5.1f} % per letter, "
-                     f"{st['improvement_of_means'] * 100:5.1f} % of the means, "
-                     f"p = {st['p_ttest']:.2g} (Wilcoxon {st['p_wilcoxon']:.2g})")
-    for m, sm in res["smoothness"].items():
-        lines.append(f"  {m:<8} stops at way-points {sm['stops']}/{sm['interior_way_points']}, "
-                     f"integrated squared jerk median {sm['median_squared_jerk']:.3g} "
-                     "rad^2/s^5")
-    lines.append("  paper: 4 letters, 5.7 %, p = 0.08")
-    return "\n".join(lines)
-
-
 def _cmd_experiment(args):
     from . import experiment
     if args.domain == "arm":
@@ -140,7 +119,7 @@ def _cmd_experiment(args):
         if args.json:
             print(json.dumps({k: v for k, v in res.items() if k != "runs"}, indent=2))
         else:
-            print(_arm_report(res))
+            print(arm.text_report(res))
         return 0
     try:
         speeds = tuple(float(v) for v in args.oracle_speeds.split(",")) \
@@ -175,14 +154,12 @@ def _cmd_experiment(args):
 def _cmd_plan(args):
     from . import anchoring, bindings, pddl, plan_node, planner, scenario
     try:
-        if args.scenario:
-            sc = scenario.load(args.scenario)
+        sc = scenario.load(args.scenario) if args.scenario else None
+        belief, symbols = anchoring.task_world(
+            args.problem, None if sc is None else (sc.goal.x, sc.goal.y, sc.goal.phi),
+            args.world)
+        if sc is not None:
             belief = anchoring.Belief.from_scenario(sc)
-            _, symbols = anchoring.load_world(args.world or anchoring.world_path(args.problem))
-            symbols["goalpose"] = (sc.goal.x, sc.goal.y, sc.goal.phi, 0.0)
-        else:
-            belief, symbols = anchoring.load_world(args.world
-                                                   or anchoring.world_path(args.problem))
         res = plan_node.make_plan(args.domain, args.problem, belief, symbols,
                                   timeout=args.timeout)
     except planner.UnsolvableError as exc:

@@ -262,10 +262,8 @@ def serve(argv=None):
                    help="exit after this many seconds (default 3600)")
     p.add_argument("--quiet", action="store_true")
     a = p.parse_args(argv)
-    _, symbols = anchoring.load_world(a.world or anchoring.world_path(a.problem))
-    if a.goal:
-        x, y, phi = (float(v) for v in a.goal.split(","))
-        symbols["goalpose"] = (x, y, phi, 0.0)
+    _, symbols = anchoring.task_world(a.problem, a.goal.split(",") if a.goal else None,
+                                      a.world)
     lc = lcm.LCM(a.lcm) if a.lcm else lcm.LCM()
     log = (lambda s: None) if a.quiet else (lambda s: print(s, file=sys.stderr, flush=True))
     node = PlanNode(lc, a.domain, a.problem, symbols, a.mode, a.suffix, log=log)

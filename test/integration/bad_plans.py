@@ -87,8 +87,7 @@ def main():
             raise SystemExit("no plan request after the reset")
         first = next(r for r in requests if r.epoch == 5)
         belief = anchoring.Belief.from_state(first.state)
-        _, symbols = anchoring.load_world(anchoring.world_path(TASK.problem_path))
-        symbols["goalpose"] = (SC.goal.x, SC.goal.y, SC.goal.phi, 0.0)
+        _, symbols = anchoring.task_world(TASK.problem_path, (SC.goal.x, SC.goal.y, SC.goal.phi))
         good = plan_node.make_plan(TASK.domain_path, TASK.problem_path, belief, symbols)
 
         for i, name in enumerate(EXPECTED):

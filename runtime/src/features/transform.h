@@ -191,10 +191,26 @@ static inline double sr_tf_lead_of(int32_t kind)
     }
 }
 
-/* The reach transform of sr/features.h; params finite (checked by the caller). The sign
- * multiplications are exact, so mirrored motions give the same bits. */
-static inline void sr_tf_reach(const double *params, double out[SR_FEATURES_MAX])
+/* p - p is 0 for a finite p and NaN for NaN or an infinity: one test for all eight
+ * parameters, instead of a compare and a branch each. */
+_Static_assert(SR_FEATURES_REACH_N_PARAMS == SR_FEATURES_P2P_N_PARAMS, "one finiteness test");
+static inline int sr_tf_all_finite(const double *params)
 {
+    double z = 0.0;
+    for (int32_t i = 0; i < SR_FEATURES_P2P_N_PARAMS; ++i)
+        z += params[i] - params[i];
+    return z == 0.0;
+}
+
+/* The reach transform of sr/features.h. The sign multiplications are exact, so mirrored
+ * motions give the same bits. */
+static inline sr_status sr_tf_reach(const double *params, int32_t n_params,
+                                    double out[SR_FEATURES_MAX])
+{
+    if (n_params != SR_FEATURES_REACH_N_PARAMS)
+        return SR_E_PARAM_COUNT;
+    if (!sr_tf_all_finite(params))
+        return SR_E_NOT_FINITE;
     for (int j = 0; j < 2; ++j) {
         const double d = params[4 + j] - params[j];
         const double s = sr_features_sign_of_[d < 0.0];
@@ -204,6 +220,7 @@ static inline void sr_tf_reach(const double *params, double out[SR_FEATURES_MAX]
     }
     const double a = out[SR_FEATURES_REACH_D_PAN], b = out[SR_FEATURES_REACH_D_TILT];
     out[SR_FEATURES_REACH_D_MAX] = a > b ? a : b;
+    return SR_OK;
 }
 
 /* sr_features_compute, inlined into the prediction path (sr/model.h). */
@@ -213,22 +230,14 @@ static inline sr_status sr_tf_compute(int32_t kind, const double *params, int32_
     if (params == NULL || out == NULL)
         return SR_E_ARG;
     const double lead = sr_tf_lead_of(kind);
-    /* Not a pose kind (the soccer path): the branch that was there for unknown kinds. */
-    if (lead < 0.0 && kind != SR_FEATURES_REACH)
-        return SR_E_ARG;
-    if (n_params != SR_FEATURES_P2P_N_PARAMS) /* = SR_FEATURES_REACH_N_PARAMS */
+    /* Not a pose kind: the reach, or unknown. Inside the branch the pose kinds never take,
+     * so the soccer predictions run exactly the branches they ran before the reach. */
+    if (lead < 0.0)
+        return kind == SR_FEATURES_REACH ? sr_tf_reach(params, n_params, out) : SR_E_ARG;
+    if (n_params != SR_FEATURES_P2P_N_PARAMS)
         return SR_E_PARAM_COUNT;
-    /* p - p is 0 for a finite p and NaN for NaN or an infinity: one test for all eight,
-     * instead of a compare and a branch each. */
-    double z = 0.0;
-    for (int32_t i = 0; i < SR_FEATURES_P2P_N_PARAMS; ++i)
-        z += params[i] - params[i];
-    if (z != 0.0)
+    if (!sr_tf_all_finite(params))
         return SR_E_NOT_FINITE;
-    if (lead < 0.0) {
-        sr_tf_reach(params, out);
-        return SR_OK;
-    }
     /* A lead-pose kind: pose-to-pose towards the goal moved back by the lead along phig,
      * q = (xg - lead cos phig, yg - lead sin phig). One call site, so it inlines. */
     double qx = params[4], qy = params[5];
