@@ -94,10 +94,13 @@ test-models-python: $(MODEL_LIB)
 # The benchmark measures the shipped models (runtime/models/), built with the runtime's
 # flags; clock_gettime needs POSIX.
 SHIPPED_MODEL_SRCS := $(sort $(wildcard runtime/models/*.c))
-$(MODEL_BENCH): test/model/bench_model.c $(MODEL_OBJS) $(SHIPPED_MODEL_SRCS)
+# The controllers' own time estimate, timed beside the predictions (docs/refinement.md).
+MODEL_BENCH_OBJS := $(patsubst runtime/src/%.c,$(MODEL_BUILD)/obj/%.o,\
+                      $(sort $(wildcard runtime/src/actions/*.c)) runtime/src/config/config.c)
+$(MODEL_BENCH): test/model/bench_model.c $(MODEL_OBJS) $(MODEL_BENCH_OBJS) $(SHIPPED_MODEL_SRCS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_CORE) -D_POSIX_C_SOURCE=200809L $(MODEL_INC) -Iruntime/models -o $@ $< \
-	    $(MODEL_OBJS) $(SHIPPED_MODEL_SRCS) -lm
+	    $(MODEL_OBJS) $(MODEL_BENCH_OBJS) $(SHIPPED_MODEL_SRCS) -lm
 
 bench-models: $(MODEL_BENCH)
 	$(MODEL_BENCH)

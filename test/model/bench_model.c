@@ -3,14 +3,17 @@
  *   dot5      a plain 6-coefficient, 5-feature dot product (the leaf model alone)
  *   features  sr_features_compute alone, per model: the transform that model uses
  *   predict   sr_model_predict: registry lookup, features, clamp, tree walk, dot product
+ *   plan_time sr_actions_plan_time, the controller's own estimate (not a model input: what
+ *             it would cost as one, docs/refinement.md "What the models miss")
  * Rows are random parameterisations over the field (seeded); each figure is the best of 7
- * rounds of 2^20 calls. Goal (issue 3): predict <= 50 ns. Models: the shipped ones,
+ * rounds of 2^20 calls (2^14 for the estimate). Goal (issue 3): predict <= 50 ns. Models: the shipped ones,
  * runtime/models (codegen/codegen.mk). */
 #include <stdint.h>
 #include <stdio.h>
 #include <time.h>
 
 #include "model_test.h"
+#include "sr/actions.h"
 #include "sr/model.h"
 #include "sr_models.h"
 
@@ -87,6 +90,25 @@ static double bench_predict(const sr_model_registry_t *reg, int32_t type)
     return best;
 }
 
+static double bench_plan_time(int32_t type)
+{
+    const long calls = 1L << 14;
+    double best = 1e30;
+    for (int r = 0; r < ROUNDS; ++r) {
+        double acc = 0.0, t;
+        const double t0 = now_ns();
+        for (long i = 0; i < calls; ++i) {
+            if (sr_actions_plan_time(NULL, type, params[i & (ROWS - 1)], &t) != SR_OK)
+                return -1.0;
+            acc += t;
+        }
+        const double dt = (now_ns() - t0) / (double)calls;
+        sink = acc;
+        best = dt < best ? dt : best;
+    }
+    return best;
+}
+
 int main(void)
 {
     sr_model_registry_t reg;
@@ -127,6 +149,13 @@ int main(void)
         printf("  %-34s %8.1f ns  (%.1fx the dot product, %.2fx its features; %d leaves)\n",
                label, t, t / dot, t / feat, m->n_leaves);
         ok = ok && t <= 50.0;
+        if (sr_actions_type_soccer(m->action_type)) {
+            const double e = bench_plan_time(m->action_type);
+            if (e < 0.0)
+                return 1;
+            snprintf(label, sizeof label, "plan_time %s", m->action_name);
+            printf("  %-34s %8.1f ns  (%.1fx its prediction)\n", label, e, e / t);
+        }
     }
     printf("  goal <= 50 ns per prediction: %s\n", ok ? "met" : "NOT met");
     return 0;

@@ -603,6 +603,70 @@ static void test_start_errors(void **state)
     assert_int_equal(sr_actions_start_params(SR_ACTIONS_REACH, &s, start), SR_E_ACTION_TYPE);
 }
 
+/* The controller's estimate (sr_actions_plan_time): refused input, mirror symmetry, and
+ * close to the closed-loop time of goToPose from rest over random cases. */
+static void test_plan_time(void **state)
+{
+    (void)state;
+    double params[8] = {0, 0, 0, 0, 3, 0, 0, 0}, t = -1.0;
+    assert_int_equal(sr_actions_plan_time(&cfg, 1, NULL, &t), SR_E_ARG);
+    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, NULL), SR_E_ARG);
+    assert_int_equal(sr_actions_plan_time(&cfg, SR_ACTIONS_REACH, params, &t),
+                     SR_E_ACTION_TYPE);
+    params[6] = NAN;
+    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t), SR_E_NOT_FINITE);
+    assert_true(t == -1.0);
+    params[6] = 0.0;
+    /* Straight ahead: farther takes longer; arriving turned around takes longer still. */
+    double t3, t4, t_back;
+    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t3), SR_OK);
+    params[4] = 4.0;
+    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t4), SR_OK);
+    params[6] = PI;
+    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t_back), SR_OK);
+    assert_true(t3 > 0.0 && t4 > t3 && t_back > t4);
+    assert_int_equal(sr_actions_plan_time(NULL, 1, params, &t), SR_OK); /* the defaults */
+    assert_true(t == t_back);
+
+    const uint64_t seed = (uint64_t)env_long("SR_TEST_SEED", 20070410);
+    const long n = env_long("SR_TEST_CASES", 64);
+    uint64_t s = seed;
+    double worst = 0.0, sum = 0.0;
+    for (long i = 0; i < n; ++i) {
+        const int32_t type = (int32_t)(1 + i % 3);
+        const double q[8] = {rng_uniform(&s, -3, 3), rng_uniform(&s, -3, 3),
+                             rng_uniform(&s, -PI, PI), rng_uniform(&s, 0, 0.5),
+                             rng_uniform(&s, -3, 3), rng_uniform(&s, -3, 3),
+                             rng_uniform(&s, -PI, PI), rng_uniform(&s, 0, 0.3)};
+        /* Reflected about the x axis: the same path mirrored, the same time. */
+        const double m[8] = {q[0], -q[1], -q[2], q[3], q[4], -q[5], -q[6], q[7]};
+        double tq, tm;
+        assert_int_equal(sr_actions_plan_time(&cfg, type, q, &tq), SR_OK);
+        assert_int_equal(sr_actions_plan_time(&cfg, type, m, &tm), SR_OK);
+        if (!(isfinite(tq) && tq > 0.0 && fabs(tq - tm) <= 1e-9 * tq))
+            fail_msg("seed %llu case %ld: %.12g, mirrored %.12g", (unsigned long long)seed,
+                     i, tq, tm);
+        if (type != SR_ACTIONS_GOTO_POSE)
+            continue;
+        plant_t p;
+        plant_init(&p, q[0], q[1], q[2], 0.0, 100.0, 100.0);
+        const double goal[4] = {q[4], q[5], q[6], q[7]};
+        const double rest[8] = {q[0], q[1], q[2], 0.0, q[4], q[5], q[6], q[7]};
+        double te;
+        assert_int_equal(sr_actions_plan_time(&cfg, type, rest, &te), SR_OK);
+        const run_t r = run(&p, SR_ACTIONS_GOTO_POSE, goal, 20.0);
+        assert_int_equal(r.status, SR_DONE);
+        const double err = fabs(te - r.ticks * DT) / (r.ticks * DT);
+        worst = fmax(worst, err);
+        sum += err;
+    }
+    /* Measured with the defaults: mean 0.12, worst 0.23 (the estimate plans with the
+     * tightest radius only and ignores the final approach's corridor). */
+    const double mean = sum / (double)((n + 2) / 3);
+    printf("plan_time against goToPose: mean relative error %.3f, worst %.3f\n", mean, worst);
+    assert_true(mean < 0.2 && worst < 0.35);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -624,6 +688,7 @@ int main(void)
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_dubins_words),
         cmocka_unit_test(test_start_errors),
+        cmocka_unit_test(test_plan_time),
     };
     return cmocka_run_group_tests_name("actions", tests, setup, NULL);
 }

@@ -116,6 +116,19 @@ sr_status sr_actions_start(sr_actions_t *a, const sr_config_t *cfg, int32_t type
                            const double params[SR_ACTIONS_N_PARAMS],
                            const sr_actions_cmd_t *prev);
 
+/* The controller's own estimate of a soccer action's duration from its parameters alone:
+ * the fastest of the six Dubins words at the tightest turning radius from the start to the
+ * pre-pose, timed by the speed profile the planner ranks its paths with (plus the lead),
+ * without the ball check and without the final approach's corrections. It is what the
+ * controller would plan at its first step from rest at those parameters, so it carries the
+ * path geometry a model tree otherwise has to learn from the pose features (docs/
+ * refinement.md, "What the models miss"). Not a model input yet: one estimate costs about
+ * 30 predictions (make bench-models). cfg NULL: the default configuration.
+ * SR_E_ACTION_TYPE for a type that is not soccer, SR_E_NOT_FINITE for a NaN or infinite
+ * parameter, SR_E_ARG for a null params or seconds. */
+sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
+                               const double params[SR_ACTIONS_N_PARAMS], double *seconds);
+
 /* One control period. SR_DONE: the post-condition holds in *s and *cmd is untouched;
  * SR_OK: *cmd is the command; SR_E_BALL_LOST (dribbleBall): the ball left the dribbler
  * for cfg->dribble.lost_time, *cmd is zero. */

@@ -310,6 +310,54 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
     sr_actions_output(cfg, &lim, v_ref, kappa, false, 0.0, &a->last, cmd);
 }
 
+/* ---- the controller's estimate --------------------------------------------------------- */
+
+sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
+                               const double params[SR_ACTIONS_N_PARAMS], double *seconds)
+{
+    if (params == NULL || seconds == NULL)
+        return SR_E_ARG;
+    if (!sr_actions_type_soccer(type))
+        return SR_E_ACTION_TYPE;
+    for (int i = 0; i < SR_ACTIONS_N_PARAMS; ++i)
+        if (!isfinite(params[i]))
+            return SR_E_NOT_FINITE;
+    sr_config_t defaults;
+    if (cfg == NULL) {
+        sr_config_default(&defaults);
+        cfg = &defaults;
+    }
+    /* The limits and the pre-pose plan_step plans with. */
+    const bool ball = type == SR_ACTIONS_APPROACH_BALL;
+    const double off = ref_offset(type);
+    sr_actions_limits_t lim;
+    sr_actions_limits(cfg, type == SR_ACTIONS_DRIBBLE_BALL, &lim);
+    if (ball) {
+        lim.lead = cfg->approach.lead;
+        lim.settle = cfg->approach.settle;
+        lim.settle_decel = cfg->approach.settle_decel;
+    }
+    const double phi = params[SR_ACTIONS_P_PHI];
+    const sr_plan_problem_t pb = {
+        .lim = &lim,
+        .start = centre_for(params[SR_ACTIONS_P_X], params[SR_ACTIONS_P_Y], phi, off),
+        .target = centre_for(params[SR_ACTIONS_P_XG], params[SR_ACTIONS_P_YG],
+                             params[SR_ACTIONS_P_PHIG], off + lim.lead),
+        .v0 = params[SR_ACTIONS_P_VTRA],
+        .v_goal = params[SR_ACTIONS_P_VTRAG],
+    };
+    const double r = sr_plan_radius(&lim, 0);
+    double best = INFINITY;
+    for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
+        sr_plan_path_t path;
+        if (sr_plan_dubins(w, r, pb.start, pb.target, &path))
+            best = fmin(best, sr_plan_time(&pb, &path));
+    }
+    /* Some word always exists between two distinct poses; equal ones need no path. */
+    *seconds = isfinite(best) ? best : 0.0;
+    return SR_OK;
+}
+
 /* ---- step ---------------------------------------------------------------------------- */
 
 sr_status sr_actions_step(sr_actions_t *a, const sr_actions_state_t *s, sr_actions_cmd_t *cmd)
