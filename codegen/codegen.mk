@@ -20,7 +20,9 @@ CFLAGS_CORE ?= -std=c11 -ffp-contract=off -O3 -g -fPIC -Wall -Wextra -Wpedantic 
 CMOCKA_LIBS ?= $(shell pkg-config --libs cmocka)
 
 MODEL_BUILD   := $(BUILD)/model
-MODEL_SRCS    := $(sort $(wildcard runtime/src/features/*.c runtime/src/model/*.c))
+# The planned transforms call the controllers' estimate (sr/features.h): actions and config.
+MODEL_SRCS    := $(sort $(wildcard runtime/src/features/*.c runtime/src/model/*.c \
+                                   runtime/src/actions/*.c) runtime/src/config/config.c)
 MODEL_OBJS    := $(patsubst runtime/src/%.c,$(MODEL_BUILD)/obj/%.o,$(MODEL_SRCS))
 MODEL_LIB     := $(MODEL_BUILD)/libsr_model.so
 MODEL_GEN     := $(MODEL_BUILD)/gen
@@ -94,13 +96,10 @@ test-models-python: $(MODEL_LIB)
 # The benchmark measures the shipped models (runtime/models/), built with the runtime's
 # flags; clock_gettime needs POSIX.
 SHIPPED_MODEL_SRCS := $(sort $(wildcard runtime/models/*.c))
-# The controllers' own time estimate, timed beside the predictions (docs/refinement.md).
-MODEL_BENCH_OBJS := $(patsubst runtime/src/%.c,$(MODEL_BUILD)/obj/%.o,\
-                      $(sort $(wildcard runtime/src/actions/*.c)) runtime/src/config/config.c)
-$(MODEL_BENCH): test/model/bench_model.c $(MODEL_OBJS) $(MODEL_BENCH_OBJS) $(SHIPPED_MODEL_SRCS)
+$(MODEL_BENCH): test/model/bench_model.c $(MODEL_OBJS) $(SHIPPED_MODEL_SRCS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_CORE) -D_POSIX_C_SOURCE=200809L $(MODEL_INC) -Iruntime/models -o $@ $< \
-	    $(MODEL_OBJS) $(MODEL_BENCH_OBJS) $(SHIPPED_MODEL_SRCS) -lm
+	    $(MODEL_OBJS) $(SHIPPED_MODEL_SRCS) -lm
 
 bench-models: $(MODEL_BENCH)
 	$(MODEL_BENCH)

@@ -79,7 +79,7 @@ def _cmd_babble_all(args):
 
 def _cmd_train(args):
     from . import models
-    figures, reports, stale = models.train_all(check=args.check)
+    figures, reports, stale = models.train_all(check=args.check, planned=args.planned)
     for action, report in reports.items():
         for line in report.lines():
             print(f"{action}: {line}", file=sys.stderr)
@@ -129,10 +129,12 @@ def _cmd_experiment(args):
     if args.episodes < 1 or args.oracle < 0 or args.oracle_angles < 1 or \
             args.oracle_rounds < 0 or not speeds or \
             any(not 0.0 <= v <= 0.3 for v in speeds) or \
-            (args.sensor_noise is not None and not 0.0 <= args.sensor_noise <= 0.5):
+            (args.sensor_noise is not None and not 0.0 <= args.sensor_noise <= 0.5) or \
+            (args.refine_evals is not None and args.refine_evals < 1) or \
+            (args.refine_deadline_us is not None and args.refine_deadline_us < 1):
         print("seamless: experiment: --episodes >= 1, --oracle >= 0, --oracle-angles >= 1, "
-              "--oracle-rounds >= 0, --oracle-speeds in [0, 0.3], --sensor-noise in [0, 0.5]",
-              file=sys.stderr)
+              "--oracle-rounds >= 0, --oracle-speeds in [0, 0.3], --sensor-noise in [0, 0.5], "
+              "--refine-evals >= 1, --refine-deadline-us >= 1", file=sys.stderr)
         return 2
     again = netns.reexec_inside()
     if again is not None:
@@ -143,6 +145,7 @@ def _cmd_experiment(args):
         figures=not args.no_figures, figure_episode=args.figure_episode,
         oracle_angles=args.oracle_angles, oracle_speeds=speeds,
         oracle_rounds=args.oracle_rounds, sensor_noise=args.sensor_noise,
+        refine_evals=args.refine_evals, refine_deadline_us=args.refine_deadline_us,
         progress=None if args.json else (lambda m: print(m, file=sys.stderr, flush=True)))
     if args.json:
         print(json.dumps(res, indent=2))
@@ -253,6 +256,10 @@ def _parser():
                          "generate the C (runtime/models/)")
     t.add_argument("--check", action="store_true", help="only check that the committed C is "
                    "what the committed logs generate")
+    t.add_argument("--planned", action="store_true", help="also offer the soccer actions' "
+                   "planned transforms (the controller's own time estimate as a feature) to "
+                   "the cross-validated choice: more accurate models, predictions about 30 "
+                   "times slower; not the shipped models (docs/refinement.md)")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_cmd_train)
 
@@ -303,6 +310,10 @@ def _parser():
     x.add_argument("--sensor-noise", type=float, metavar="SIGMA",
                    help="override the profile's pose noise [m, rad] (e.g. to measure the "
                    "runtime's sensitivity to it)")
+    x.add_argument("--refine-evals", type=int, metavar="N", help="the runtime's refinement "
+                   "budget in evaluations (default: its own, 3000)")
+    x.add_argument("--refine-deadline-us", type=int, metavar="N", help="the runtime's "
+                   "refinement deadline (default: its own, 5000)")
     x.add_argument("--jobs", type=int, help="parallel simulator instances (default: cores)")
     x.add_argument("--figure-episode", type=int, help="the episode of the figures (default: "
                    "of those where greedy and refined chose differently, the one with the "

@@ -206,13 +206,17 @@ def _run_task(session, sr, task):
     return result, (_compact_states(trace) if want_states else None)
 
 
-def _worker(tasks, results, urls, cpus):
+def _worker(tasks, results, urls, cpus, runtime_args=()):
     """One simulator + runtime pair; runs tasks until a None. A task that fails answers
     with its error; a session that broke is started again (at most 3 times)."""
     sr = import_lcm_types()
     url, state_url, cmd_url = urls
     restarts = 0
-    session = Session(url=url, state_url=state_url, cmd_url=cmd_url, cpus=cpus)
+
+    def start():
+        return Session(url=url, state_url=state_url, cmd_url=cmd_url, cpus=cpus,
+                       runtime_args=runtime_args)
+    session = start()
     try:
         while True:
             task = tasks.get()
@@ -227,7 +231,7 @@ def _worker(tasks, results, urls, cpus):
                 restarts += 1
                 if restarts > 3:
                     return
-                session = Session(url=url, state_url=state_url, cmd_url=cmd_url, cpus=cpus)
+                session = start()
             except Exception as exc:      # noqa: BLE001 - reported with the task, run goes on
                 results.put((task[0], None, None, f"{type(exc).__name__}: {exc}"))
     finally:
@@ -238,14 +242,14 @@ class Pool:
     """`jobs` simulator/runtime pairs, each driven by a worker process on ports of its own
     and pinned to a CPU of its own (see babble._Pool)."""
 
-    def __init__(self, jobs):
+    def __init__(self, jobs, runtime_args=()):
         ctx = mp.get_context("fork")
         self.tasks, self.results = ctx.Queue(), ctx.Queue()
         allowed = sorted(os.sched_getaffinity(0))
         self.procs = [ctx.Process(target=_worker, daemon=True,
                                   args=(self.tasks, self.results,
                                         lcm_urls(DEFAULT_PORT + 3 + 3 * k),
-                                        {allowed[k % len(allowed)]}))
+                                        {allowed[k % len(allowed)]}, tuple(runtime_args)))
                       for k in range(jobs)]
         for p in self.procs:
             p.start()
@@ -466,9 +470,11 @@ def text_report(res):
 def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K,
         profile="clean", jobs=None, figures=True, figure_episode=None,
         oracle_angles=ORACLE_ANGLES, oracle_speeds=ORACLE_SPEEDS, oracle_rounds=ORACLE_ROUNDS,
-        sensor_noise=None, progress=None):
+        sensor_noise=None, progress=None, refine_evals=None, refine_deadline_us=None):
     """The whole experiment; returns the result dict (also written to OUT/result.json).
-    sensor_noise: overrides the profile's (to study the runtime's sensitivity to it)."""
+    sensor_noise: overrides the profile's (to study the runtime's sensitivity to it).
+    refine_evals, refine_deadline_us: the runtime's refinement budget and deadline (None:
+    its defaults), e.g. for models whose predictions cost more."""
     import json
     if domain != "soccer":
         raise ValueError(f"unknown domain {domain!r}")
@@ -494,7 +500,10 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
     deadline = time.monotonic() + RUN_DEADLINE
     say = progress or (lambda msg: None)
 
-    pool = Pool(jobs)
+    refine_options = {k: v for k, v in (("--refine-evals", refine_evals),
+                                        ("--refine-deadline-us", refine_deadline_us))
+                      if v is not None}
+    pool = Pool(jobs, [str(a) for kv in refine_options.items() for a in kv])
     runs = {}                 # (index, mode) -> (result, error)
     fig_runs = {}
     try:
@@ -676,6 +685,7 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
                      "handling": "an episode in which any mode failed is left out of every "
                                  "row and the oracle share; n counts the episodes left"},
         "refinements_cut_by_deadline": evals_cut,
+        "runtime_refine_options": {k.lstrip("-"): v for k, v in refine_options.items()},
         "analysis": analysis(ok, scenarios),
         "oracle": oracle_out,
         "figures": fig_out,

@@ -13,84 +13,30 @@ the greedy mode's executed time and the oracle's best (its grid and local search
     share = sum(greedy - picked) / sum(greedy - oracle)
 
 the oracle share of `seamless experiment`, for a pick restricted to the grid. The grid's
-own best is the ceiling of any pick. Two model sets, trained alike on the committed
-babbling logs (runtime/models/data/), as `seamless train` trains (the transform, smoothing
-and pruning chosen by 5-fold CV on the 2/3 training rows, test MAE on the other 1/3):
+own best is the ceiling of any pick. Two model sets, trained on the committed babbling logs
+(runtime/models/data/) exactly as `seamless train` trains them (transform, smoothing and
+pruning chosen by 5-fold CV on the 2/3 training rows, test MAE on the other 1/3), and
+predicting as the runtime does (C features, clamping; ActionModel.predict_params):
 
-    shipped    the features of the action's transform
-    plan_time  the same features and sr_actions_plan_time (sr/actions.h): the controller's
-               estimate from its own path planner, the fastest Dubins word at the tightest
-               radius through its speed profile
+    shipped    `seamless train`: the lead-pose transforms
+    planned    `seamless train --planned`: also the planned transforms, whose last feature
+               is the controller's own time estimate (sr_actions_plan_time, sr/actions.h)
 
-Neither set is compiled; predictions are the Python trees' (unclamped). The estimate is not
-a model input of the runtime: it costs about 30 predictions (`make bench-models`), which
-the refiner's budget cannot pay (docs/refinement.md, "What the models miss").
+The planned models are not shipped: a prediction costs about 30 of the shipped ones
+(`make bench-models`), beyond the refiner's time goals (docs/refinement.md, "What the
+models miss").
 """
 import argparse
-import ctypes
 import json
 import sys
 from pathlib import Path
 
 import numpy as np
-from sklearn.base import clone
-from sklearn.model_selection import GridSearchCV, KFold
 
-from . import execlog, features, train
-from .models import SHIPPED
-from .modeltree import ModelTreeRegressor
-from .runtime_lib import library
+from .models import train_shipped
 
-SR_OK = 0
-ACTION_TYPES = {"approachBall": 2, "dribbleBall": 3}    # action_t.ACTION_*
+ACTION_TYPES = ("approachBall", "dribbleBall")
 TOP_SPEED = 0.3     # the arrival speed every mode and the oracle choose (docs/refinement.md)
-
-
-def plan_time(action, params):
-    """sr_actions_plan_time of every row (default configuration)."""
-    lib = library()
-    f = lib.sr_actions_plan_time
-    f.argtypes = [ctypes.c_void_p, ctypes.c_int32, ctypes.POINTER(ctypes.c_double),
-                  ctypes.POINTER(ctypes.c_double)]
-    f.restype = ctypes.c_int
-    out = np.empty(len(params))
-    t = ctypes.c_double()
-    for i, row in enumerate(np.ascontiguousarray(params, dtype=np.float64)):
-        p = (ctypes.c_double * 8)(*row)
-        status = f(None, ACTION_TYPES[action], p, ctypes.byref(t))
-        if status != SR_OK:
-            raise ValueError(f"row {i}: sr_actions_plan_time returned {status}")
-        out[i] = t.value
-    return out
-
-
-class _Variant:
-    """One action's model of one set: the shipped training, then (plan_time) a refit of the
-    chosen transform's features with the estimate appended, searched the same way."""
-
-    def __init__(self, action, params, durations, with_plan_time):
-        self.action = action
-        self.with_plan_time = with_plan_time
-        shipped = train.train_action(params, durations, action)
-        self.spec = shipped.action
-        if not with_plan_time:
-            self.tree, self.test_mae = shipped.tree, shipped.test_mae
-            return
-        x = self.features(params)
-        tr, te = train.split(len(x))
-        grid = GridSearchCV(ModelTreeRegressor(), {k: list(v) for k, v in train.SEARCH.items()},
-                            cv=KFold(train.CV_FOLDS), scoring="neg_mean_absolute_error")
-        grid.fit(x[tr], durations[tr])
-        self.test_mae = float(np.mean(np.abs(grid.best_estimator_.predict(x[te])
-                                             - durations[te])))
-        self.tree = clone(grid.best_estimator_).fit(x, durations)
-
-    def features(self, params):
-        x = features.transform(self.spec, params)
-        return np.c_[x, plan_time(self.action, params)] if self.with_plan_time else x
-
-    def predict(self, params):
-        return self.tree.predict(self.features(params))
 
 
 def oracle_grids(result_path):
@@ -128,15 +74,11 @@ def _share(greedy, picked, oracle):
 
 
 def run(result_paths):
-    rows = {}
-    for b in SHIPPED:
-        if b.action in ACTION_TYPES:
-            logged, _ = execlog.read([b.log], [b.action])
-            rows[b.action] = logged[b.action].arrays()
-    sets = {name: {a: _Variant(a, *rows[a], with_plan_time=name == "plan_time")
-                   for a in ACTION_TYPES} for name in ("shipped", "plan_time")}
+    sets = {name: {b.action: m for b, m, _, _ in train_shipped(planned=name == "planned",
+                                                             only=ACTION_TYPES)}
+            for name in ("shipped", "planned")}
     out = {"models": {name: {a: {"test_mae_s": m.test_mae, "leaves": int(m.tree.n_leaves_),
-                                 "transform": m.spec.transform.name}
+                                 "transform": m.action.transform.name}
                              for a, m in s.items()} for name, s in sets.items()},
            "experiments": []}
     for path in result_paths:
@@ -150,8 +92,8 @@ def run(result_paths):
                            "grid best (ceiling)": _share(greedy, [g["executed"].min()
                                                                   for g in grids], oracle)}}
         for name, s in sets.items():
-            picked = [g["executed"][np.argmin(s["approachBall"].predict(g["approach"])
-                                              + s["dribbleBall"].predict(g["dribble"]))]
+            picked = [g["executed"][np.argmin(s["approachBall"].predict_params(g["approach"])[0]
+                                              + s["dribbleBall"].predict_params(g["dribble"])[0])]
                       for g in grids]
             entry["share"][f"{name} models, grid pick"] = _share(greedy, picked, oracle)
             entry[f"mean_{name}_pick_s"] = float(np.mean(picked))

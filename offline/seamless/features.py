@@ -63,7 +63,17 @@ LEAD_POSE_30CM = Transform("lead_pose_30cm", 3, 8, _P2P_FEATURES)
 # the motion per joint, and the larger distance (sr/features.h).
 REACH = Transform("reach", 4, 8, ("d_pan", "d_tilt", "u0_pan", "u0_tilt", "u1_pan",
                                   "u1_tilt", "d_max"))
-TRANSFORMS = {t.name: t for t in (POSE_TO_POSE, LEAD_POSE_50CM, LEAD_POSE_30CM, REACH)}
+# The lead-pose features and the controller's own time estimate (sr_actions_plan_time), one
+# kind per soccer action: the estimate plans with that action's limits. More accurate models
+# at about 30 times the prediction cost, so offered to training only on request
+# (`seamless train --planned`, docs/refinement.md "What the models miss").
+_PLANNED_FEATURES = _P2P_FEATURES + ("t_plan",)
+PLANNED_GOTO_POSE = Transform("planned_goto_pose", 5, 8, _PLANNED_FEATURES)
+PLANNED_APPROACH_BALL = Transform("planned_approach_ball", 6, 8, _PLANNED_FEATURES)
+PLANNED_DRIBBLE_BALL = Transform("planned_dribble_ball", 7, 8, _PLANNED_FEATURES)
+TRANSFORMS = {t.name: t for t in (POSE_TO_POSE, LEAD_POSE_50CM, LEAD_POSE_30CM, REACH,
+                                  PLANNED_GOTO_POSE, PLANNED_APPROACH_BALL,
+                                  PLANNED_DRIBBLE_BALL)}
 
 # Soccer (lcm_types/action_t.lcm): goToPose moves the robot centre, the ball actions the
 # dribbler point. Training picks each one's transform among these by 5-fold CV on its
@@ -75,6 +85,14 @@ ACTIONS = {a.name: a for a in (
     ActionSpec("dribbleBall", 3, LEAD_POSE_30CM, _SOCCER_CANDIDATES),
     ActionSpec("reach", 4, REACH, (REACH,)),
 )}
+PLANNED = {"goToPose": PLANNED_GOTO_POSE, "approachBall": PLANNED_APPROACH_BALL,
+           "dribbleBall": PLANNED_DRIBBLE_BALL}
+
+
+def with_planned(spec):
+    """The action's spec with its planned transform among the candidates (soccer only)."""
+    return spec.with_candidates(spec.candidates + (PLANNED[spec.name],)) \
+        if spec.name in PLANNED else spec
 
 
 def _bind(lib):

@@ -67,19 +67,36 @@ def babble_all(jobs=None, progress=True, only=None):
     return out
 
 
-def train_all(check=False):
-    """Train every shipped model from its committed log and generate the C.
-
-    Returns (figures per model, log reports, names of files that differ when check)."""
-    from . import codegen, execlog, train
-    trained, figures, reports = [], [], {}
+def train_shipped(planned=False, only=None):
+    """The shipped models trained from their committed logs: [(Babbling, ActionModel,
+    execlog report, skipped rows)], in SHIPPED order. planned: also offer each soccer
+    action's planned transform (features.PLANNED) to the cross-validated choice; not what
+    ships (docs/refinement.md, "What the models miss"). only: these actions alone."""
+    from . import execlog, features, train
+    out = []
     for b in SHIPPED:
+        if only and b.action not in only:
+            continue
         if not b.log.exists():
             raise RuntimeError(f"{b.log} is missing: run `make models` to babble it")
         rows, report = execlog.read([b.log], [b.action])
-        reports[b.action] = report
         params, durations = rows[b.action].arrays()
-        m = train.train_action(params, durations, b.action, source=b.log.name)
+        spec = features.ACTIONS[b.action]
+        m = train.train_action(params, durations,
+                               features.with_planned(spec) if planned else spec,
+                               source=b.log.name)
+        out.append((b, m, report, dict(rows[b.action].skipped)))
+    return out
+
+
+def train_all(check=False, planned=False):
+    """Train every shipped model from its committed log (train_shipped) and generate the C.
+
+    Returns (figures per model, log reports, names of files that differ when check)."""
+    from . import codegen
+    trained, figures, reports = [], [], {}
+    for b, m, report, skipped in train_shipped(planned):
+        reports[b.action] = report
         trained.append(m)
         babbled = json.loads(b.summary.read_text()) if b.summary.exists() else {}
         figures.append({
@@ -88,7 +105,7 @@ def train_all(check=False):
             "gathering_jobs": babbled.get("jobs"),
             "episodes": babbled.get("episodes"),
             "test_mae_s": m.test_mae, "n_test": m.n_test, "leaves": int(m.tree.n_leaves_),
-            "skipped": dict(rows[b.action].skipped), "data_sha256": m.data_sha256,
+            "skipped": skipped, "data_sha256": m.data_sha256,
             "log": b.log.relative_to(ROOT).as_posix(),
         })
     files = codegen.generate(trained)

@@ -6,10 +6,12 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include <cmocka.h>
 
 #include "model_test.h"
+#include "sr/actions.h"
 #include "sr/config.h"
 #include "sr/features.h"
 
@@ -29,6 +31,36 @@ static void test_table(void **state)
     assert_int_equal(sr_features_count(0), 0);
     assert_int_equal(sr_features_n_params(99), 0);
     assert_string_equal(sr_features_name(-1), "unknown");
+}
+
+/* The planned kinds: the lead_pose_50cm features bit for bit, then the controller's
+ * estimate of that kind's action; refusals as for the pose kinds. */
+static void test_planned(void **state)
+{
+    (void)state;
+    const int32_t kinds[3] = {SR_FEATURES_PLANNED_GOTO_POSE, SR_FEATURES_PLANNED_APPROACH_BALL,
+                              SR_FEATURES_PLANNED_DRIBBLE_BALL};
+    const char *names[3] = {"planned_goto_pose", "planned_approach_ball",
+                            "planned_dribble_ball"};
+    const double p[8] = {1.0, -0.5, 0.3, 0.4, -2.0, 2.5, 2.0, 0.3};
+    double lead[SR_FEATURES_MAX], f[SR_FEATURES_MAX];
+    assert_int_equal(sr_features_compute(SR_FEATURES_LEAD_POSE_50CM, p, 8, lead), SR_OK);
+    for (int k = 0; k < 3; ++k) {
+        assert_int_equal(sr_features_count(kinds[k]), 6);
+        assert_int_equal(sr_features_n_params(kinds[k]), 8);
+        assert_string_equal(sr_features_name(kinds[k]), names[k]);
+        assert_int_equal(sr_features_compute(kinds[k], p, 8, f), SR_OK);
+        for (int i = 0; i < SR_FEATURES_P2P_N; ++i)
+            assert_memory_equal(&f[i], &lead[i], sizeof(double));
+        double t;
+        assert_int_equal(sr_actions_plan_time(NULL, SR_ACTIONS_GOTO_POSE + k, p, &t), SR_OK);
+        assert_memory_equal(&f[SR_FEATURES_PLANNED_T_PLAN], &t, sizeof(double));
+        assert_int_equal(sr_features_compute(kinds[k], p, 7, f), SR_E_PARAM_COUNT);
+        double q[8];
+        memcpy(q, p, sizeof q);
+        q[6] = NAN;
+        assert_int_equal(sr_features_compute(kinds[k], q, 8, f), SR_E_NOT_FINITE);
+    }
 }
 
 /* Goal 3 m ahead-left at 90 degrees, arriving heading back towards the start's x. */
@@ -224,7 +256,7 @@ static void test_refused(void **state)
     double p[8] = {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0};
     assert_int_equal(sr_features_compute(SR_FEATURES_POSE_TO_POSE, NULL, 8, f), SR_E_ARG);
     assert_int_equal(sr_features_compute(SR_FEATURES_POSE_TO_POSE, p, 8, NULL), SR_E_ARG);
-    assert_int_equal(sr_features_compute(7, p, 8, f), SR_E_ARG);
+    assert_int_equal(sr_features_compute(8, p, 8, f), SR_E_ARG); /* no kind 8 */
     assert_int_equal(sr_features_compute(SR_FEATURES_POSE_TO_POSE, p, 7, f), SR_E_PARAM_COUNT);
     const double bad[] = {NAN, INFINITY, -INFINITY};
     for (int i = 0; i < 8; ++i) {
@@ -243,7 +275,8 @@ static void test_refused(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_table),          cmocka_unit_test(test_known_values),
+        cmocka_unit_test(test_table),          cmocka_unit_test(test_planned),
+        cmocka_unit_test(test_known_values),
         cmocka_unit_test(test_zero_distance),  cmocka_unit_test(test_wrap),
         cmocka_unit_test(test_goal_behind),    cmocka_unit_test(test_mirror_property),
         cmocka_unit_test(test_lead_pose_accuracy), cmocka_unit_test(test_lead_pose_extremes),

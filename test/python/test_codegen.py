@@ -17,8 +17,10 @@ GOLDEN = ROOT / "test" / "golden" / "codegen"
 CFLAGS = ["-std=c11", "-ffp-contract=off", "-Wall", "-Wextra", "-Wpedantic", "-Wundef",
           "-Wdouble-promotion", "-Wfloat-conversion", "-Wconversion",
           "-Wmissing-prototypes", "-Werror", "-fPIC"]
-C_SOURCES = sorted(str(p) for d in ("features", "model")
-                   for p in (ROOT / "runtime" / "src" / d).glob("*.c"))
+# The model code and what its planned transforms call (the controllers' estimate).
+C_SOURCES = sorted(str(p) for d in ("features", "model", "actions")
+                   for p in (ROOT / "runtime" / "src" / d).glob("*.c")) + \
+    [str(ROOT / "runtime" / "src" / "config" / "config.c")]
 
 
 @pytest.fixture(scope="module", autouse=True)

@@ -96,9 +96,26 @@ def tiny(tmp_path_factory):
     out = tmp_path_factory.mktemp("experiment")
     r = run_cli("experiment", "--domain", "soccer", "--episodes", EPISODES, "--seed", 3,
                 "--oracle", 1, "--oracle-angles", 4, "--oracle-speeds", "0.3",
-                "--oracle-rounds", 1, "--jobs", 2, "--json", "--out", out, timeout=120)
+                "--oracle-rounds", 1, "--jobs", 2, "--refine-evals", 1500,
+                "--refine-deadline-us", 20000, "--json", "--out", out, timeout=120)
     assert r.returncode == 0, r.stderr[-3000:] + r.stdout[-2000:]
     return json.loads(r.stdout), out
+
+
+def test_refine_options_reach_every_runtime(tiny):
+    res, _ = tiny
+    assert res["runtime_refine_options"] == {"refine-evals": 1500, "refine-deadline-us": 20000}
+    for e in res["episodes_detail"]:
+        for m in ("greedy", "refined"):
+            first = e[m]["actions"][0]
+            assert first["refinement_evaluations"] == 1500 or first["refinement_deadline_hit"]
+
+
+def test_refine_options_refused_before_anything_runs():
+    from conftest import run_cli
+    for bad in (("--refine-evals", 0), ("--refine-deadline-us", -5)):
+        r = run_cli("experiment", "--episodes", 1, *bad, timeout=30)
+        assert r.returncode == 2 and "--refine-evals >= 1" in r.stderr
 
 
 def test_json_structure(tiny):

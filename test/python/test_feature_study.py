@@ -1,26 +1,11 @@
-"""seamless.feature_study: the controller's estimate through ctypes, the oracle grid read
-from an experiment's JSON, and the share arithmetic (the model training itself is
-`seamless train`'s, tested in test_codegen.py)."""
+"""seamless.feature_study: the oracle grid read from an experiment's JSON and the share
+arithmetic (the training is `seamless train`'s; the planned transform is tested in
+test_features.py)."""
 import json
-import math
 
-import numpy as np
 import pytest
 
 from seamless import feature_study
-
-
-def test_plan_time_is_the_runtimes_and_mirror_symmetric():
-    rows = np.array([[0.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.3],
-                     [0.0, 0.0, 0.0, 0.0, 3.0, 0.0, math.pi, 0.3],
-                     [1.0, 2.0, 0.5, 0.2, -2.0, 1.0, -1.0, 0.1]])
-    mirrored = rows * np.array([1, -1, -1, 1, 1, -1, -1, 1])
-    for action in ("approachBall", "dribbleBall"):
-        t = feature_study.plan_time(action, rows)
-        assert np.all(t > 0) and t[1] > t[0]              # turned around takes longer
-        assert feature_study.plan_time(action, mirrored) == pytest.approx(t, rel=1e-9)
-    with pytest.raises(ValueError, match="row 0"):
-        feature_study.plan_time("approachBall", np.array([[math.nan] * 8]))
 
 
 def _result(tmp_path, oracle_episodes):

@@ -1,5 +1,6 @@
 """Feature transforms: the C reference (through ctypes) against a Python transcription of
 its formula, bit for bit on every row, edge cases included."""
+import ctypes
 import math
 import re
 import subprocess
@@ -460,3 +461,32 @@ def test_lead_pose_as_accurate_as_libm(name):
     assert rel.max() < 1e-14
     assert np.abs(got[ok, 1:3] - ref[ok, 1:3]).max() < 1e-14
     assert same_bits(got[:, 3:], ref[:, 3:])
+
+
+def spec_type(action):
+    return features.ACTIONS[action].type
+
+
+@pytest.mark.parametrize("action", ["goToPose", "approachBall", "dribbleBall"])
+def test_planned_is_lead_pose_and_the_controllers_estimate(action):
+    """A planned transform: the lead_pose_50cm features bit for bit, then t_plan, the
+    controller's estimate of that action (sr_actions_plan_time); offered to training only on
+    request (features.with_planned)."""
+    rows = random_rows(200)
+    planned = features.PLANNED[action]
+    x = features.transform(planned, rows)
+    assert x.shape == (200, 6) and planned.features[-1] == "t_plan"
+    assert same_bits(x[:, :5], features.transform(features.LEAD_POSE_50CM, rows))
+    lib = features.library()
+    lib.sr_actions_plan_time.restype = ctypes.c_int
+    t = ctypes.c_double()
+    for row, got in zip(rows[:20], x[:20, 5]):
+        p = (ctypes.c_double * 8)(*row)
+        assert lib.sr_actions_plan_time(None, ctypes.c_int32(spec_type(action)), p,
+                                        ctypes.byref(t)) == 0
+        assert same_bits(got, t.value)
+    assert np.all(x[:, 5] > 0)
+    spec = features.ACTIONS[action]
+    assert planned not in spec.candidates
+    assert features.with_planned(spec).candidates == spec.candidates + (planned,)
+    assert features.with_planned(features.ACTIONS["reach"]) is features.ACTIONS["reach"]

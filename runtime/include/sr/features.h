@@ -29,6 +29,16 @@
  *   LEAD_POSE_30CM      L = 0.3 m
  * Training chooses each action's transform by cross-validation (docs/models.md).
  *
+ * Planned transforms (same parameters): the LEAD_POSE_50CM features and one more,
+ *   5  t_plan    the controller's own estimate of the action's time, sr_actions_plan_time
+ *                (sr/actions.h) with the default configuration [s]
+ * One kind per soccer action, as the estimate plans with that action's limits and lead:
+ *   PLANNED_GOTO_POSE, PLANNED_APPROACH_BALL, PLANNED_DRIBBLE_BALL
+ * The estimate carries the path geometry (which Dubins word, how much turning at which
+ * speed) that the tree otherwise has to approximate from the pose features. It uses libm
+ * (not the tables below) and mirrors to within rounding, not bit for bit. It costs about
+ * 30 predictions (make bench-models).
+ *
  * Reach transform (the arm's reach action), parameters (q0 pan, q0 tilt, v0 pan, v0 tilt,
  * q1 pan, q1 tilt, v1 pan, v1 tilt):
  *   0, 1  d_pan, d_tilt    distance to go per joint, |q1_j - q0_j| [rad]
@@ -61,7 +71,10 @@ typedef enum {
     SR_FEATURES_POSE_TO_POSE = 1,
     SR_FEATURES_LEAD_POSE_50CM = 2,
     SR_FEATURES_LEAD_POSE_30CM = 3,
-    SR_FEATURES_REACH = 4
+    SR_FEATURES_REACH = 4,
+    SR_FEATURES_PLANNED_GOTO_POSE = 5,
+    SR_FEATURES_PLANNED_APPROACH_BALL = 6,
+    SR_FEATURES_PLANNED_DRIBBLE_BALL = 7
 } sr_features_kind;
 
 enum {
@@ -70,7 +83,9 @@ enum {
     SR_FEATURES_P2P_A_AT_GOAL,
     SR_FEATURES_P2P_VTRA,
     SR_FEATURES_P2P_VTRAG,
-    SR_FEATURES_P2P_N
+    SR_FEATURES_P2P_N,
+    SR_FEATURES_PLANNED_T_PLAN = SR_FEATURES_P2P_N,
+    SR_FEATURES_PLANNED_N
 };
 #define SR_FEATURES_P2P_N_PARAMS 8
 
@@ -90,7 +105,8 @@ enum {
 int32_t sr_features_count(int32_t kind);
 int32_t sr_features_n_params(int32_t kind);
 
-/* "pose_to_pose", "lead_pose_50cm", "lead_pose_30cm"; "unknown" otherwise. */
+/* "pose_to_pose", "lead_pose_50cm", "lead_pose_30cm", "reach", "planned_goto_pose",
+ * "planned_approach_ball", "planned_dribble_ball"; "unknown" otherwise. */
 const char *sr_features_name(int32_t kind);
 
 /* Writes the sr_features_count(kind) features of params[0..n_params-1] to out[].

@@ -123,6 +123,8 @@ int32_t sr_features_count(int32_t kind)
 {
     if (kind == SR_FEATURES_REACH)
         return SR_FEATURES_REACH_N;
+    if (kind >= SR_FEATURES_PLANNED_GOTO_POSE && sr_tf_lead_of(kind) >= 0.0)
+        return SR_FEATURES_PLANNED_N;
     return sr_tf_lead_of(kind) >= 0.0 ? SR_FEATURES_P2P_N : 0;
 }
 
@@ -140,6 +142,9 @@ const char *sr_features_name(int32_t kind)
     case SR_FEATURES_LEAD_POSE_50CM: return "lead_pose_50cm";
     case SR_FEATURES_LEAD_POSE_30CM: return "lead_pose_30cm";
     case SR_FEATURES_REACH: return "reach";
+    case SR_FEATURES_PLANNED_GOTO_POSE: return "planned_goto_pose";
+    case SR_FEATURES_PLANNED_APPROACH_BALL: return "planned_approach_ball";
+    case SR_FEATURES_PLANNED_DRIBBLE_BALL: return "planned_dribble_ball";
     default: return "unknown";
     }
 }

@@ -28,6 +28,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "sr/actions.h"
 #include "sr/features.h"
 
 /* The double nearest pi, twice and half it (exact): C11 has no M_PI. */
@@ -187,6 +188,9 @@ static inline double sr_tf_lead_of(int32_t kind)
     case SR_FEATURES_POSE_TO_POSE: return 0.0;
     case SR_FEATURES_LEAD_POSE_50CM: return 0.5;
     case SR_FEATURES_LEAD_POSE_30CM: return 0.3;
+    case SR_FEATURES_PLANNED_GOTO_POSE:
+    case SR_FEATURES_PLANNED_APPROACH_BALL:
+    case SR_FEATURES_PLANNED_DRIBBLE_BALL: return 0.5;
     default: return -1.0;
     }
 }
@@ -249,6 +253,10 @@ static inline sr_status sr_tf_compute(int32_t kind, const double *params, int32_
     }
     sr_tf_pose_to_pose(qx - params[0], qy - params[1], params[2], params[6], params[3],
                        params[7], out);
+    if (kind >= SR_FEATURES_PLANNED_GOTO_POSE) /* the planned kinds: the estimate too */
+        return sr_actions_plan_time(NULL, kind - SR_FEATURES_PLANNED_GOTO_POSE
+                                              + SR_ACTIONS_GOTO_POSE,
+                                    params, &out[SR_FEATURES_PLANNED_T_PLAN]);
     return SR_OK;
 }
 
