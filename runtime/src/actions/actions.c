@@ -184,6 +184,18 @@ static bool in_corridor(const sr_config_t *cfg, sr_actions_pose_t p, double off,
         && (slack > 1.0 ? along <= cfg->tol.pos : behind >= 0.0);
 }
 
+/* The limits a controller plans with: the robot's or the dribbling ones, and approachBall's
+ * own lead and settling. */
+static void plan_limits(const sr_config_t *cfg, int32_t type, sr_actions_limits_t *lim)
+{
+    sr_actions_limits(cfg, type == SR_ACTIONS_DRIBBLE_BALL, lim);
+    if (type == SR_ACTIONS_APPROACH_BALL) {
+        lim->lead = cfg->approach.lead;
+        lim->settle = cfg->approach.settle;
+        lim->settle_decel = cfg->approach.settle_decel;
+    }
+}
+
 /* One step of any of the three controllers (the dribbleBall ball check is the caller's;
  * `seating`: dribbleBall with the ball not yet seated). */
 static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating,
@@ -191,17 +203,11 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
 {
     const sr_config_t *cfg = a->cfg;
     const double *g = a->goal;
-    const bool holding = a->type == SR_ACTIONS_DRIBBLE_BALL;
     const bool ball = a->type == SR_ACTIONS_APPROACH_BALL;
     const double off = ref_offset(a->type);
     const sr_actions_pose_t p = robot_pose(s);
     sr_actions_limits_t lim;
-    sr_actions_limits(cfg, holding, &lim);
-    if (ball) {
-        lim.lead = cfg->approach.lead;
-        lim.settle = cfg->approach.settle;
-        lim.settle_decel = cfg->approach.settle_decel;
-    }
+    plan_limits(cfg, a->type, &lim);
     if (seating) {
         /* Turn little and brake gently until the roller has pulled the ball onto the plate;
          * keep driving into a ball still ahead of the pocket, but not past the goal. */
@@ -328,15 +334,9 @@ sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
         cfg = &defaults;
     }
     /* The limits and the pre-pose plan_step plans with. */
-    const bool ball = type == SR_ACTIONS_APPROACH_BALL;
     const double off = ref_offset(type);
     sr_actions_limits_t lim;
-    sr_actions_limits(cfg, type == SR_ACTIONS_DRIBBLE_BALL, &lim);
-    if (ball) {
-        lim.lead = cfg->approach.lead;
-        lim.settle = cfg->approach.settle;
-        lim.settle_decel = cfg->approach.settle_decel;
-    }
+    plan_limits(cfg, type, &lim);
     const double phi = params[SR_ACTIONS_P_PHI];
     const sr_plan_problem_t pb = {
         .lim = &lim,
@@ -353,7 +353,8 @@ sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
         if (sr_plan_dubins(w, r, pb.start, pb.target, &path))
             best = fmin(best, sr_plan_time(&pb, &path));
     }
-    /* Some word always exists between two distinct poses; equal ones need no path. */
+    /* LSL and RSR exist between any two poses (their p2 is a squared distance); only if
+     * rounding refused all six would there be no estimate, then 0. */
     *seconds = isfinite(best) ? best : 0.0;
     return SR_OK;
 }
