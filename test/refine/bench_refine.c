@@ -10,8 +10,10 @@
  * at that budget (NLopt's maxtime, the refiner's deadline_us, budgets unbounded). The gap
  * of a result is relative to the best value any run found for that instance, including
  * reference runs: the default strategy from REF_SEEDS other seeds with max(REF_FACTOR x the
- * budget, REF_MIN) evaluations, and for two variables a 720 x 61 grid. The reference is
- * the best known value, not a proven optimum. Timing: each run alone, CLOCK_MONOTONIC,
+ * budget, REF_MIN) evaluations, and for two variables a 720 x 61 grid; then, for at most
+ * BNB_MAX_VARS variables (the soccer chain), the branch and bound of bnb.h, whose proven
+ * optimum (within BNB_TOL) becomes the reference. Elsewhere the reference is the best known
+ * value, not a proven optimum. Timing: each run alone, CLOCK_MONOTONIC,
  * also as ratios to baselines of the same run: ns per cost evaluation (sr_refine_cost at
  * the start points), and the GA's median time at the same budget. Every loop is bounded in
  * count, and each set's first pass also by SET_TIME_CAP_S.
@@ -27,6 +29,7 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include "bnb.h"
 #include "refine_problems.h"
 #include "sr/refine.h"
 #include "sr_models.h"
@@ -221,6 +224,12 @@ typedef struct {
     double time_equal_s;     /* the wall time of the equal-time pass */
     double chain_t_med, chain_t_p99; /* soccer: sr_refine_chain with the default options */
     int chain_deadline_hits;
+    /* Branch and bound (bnb.h), sets of at most BNB_MAX_VARS variables: instances whose
+     * optimum it proved, the worst excess of the best-known value over the proven optimum,
+     * its median and p99 time and its most splits. */
+    int bnb_tried, bnb_proven;
+    double bnb_excess_max, bnb_t_med, bnb_t_p99;
+    long bnb_splits_max;
     figures_t by_evals[MAX_METHODS], by_time[MAX_METHODS];
 } set_result_t;
 
@@ -232,6 +241,11 @@ static double cost_t[MAX_METHODS][MAX_INSTANCES], time_t_[MAX_METHODS][MAX_INSTA
 static double evals_t[MAX_METHODS][MAX_INSTANCES];
 static double ref[MAX_INSTANCES];
 static double chain_times[MAX_INSTANCES];
+static double bnb_times[MAX_INSTANCES];
+#define BNB_CAP 400000L        /* open boxes of one branch and bound (29 MB) */
+#define BNB_SPLITS 2000000L
+#define BNB_TOL 1e-7           /* relative: optimal to within 1 us in a 10 s chain */
+static bnb_box_t bnb_heap[BNB_CAP];
 static sr_refine_work_t work;
 static volatile double sink;
 
@@ -360,6 +374,25 @@ static int run_set(const set_def_t *def, const sr_model_registry_t *reg, set_res
             best = fmin(best, grid_min(&problems[i], 720, 61));
         ref[i] = best;
     }
+    /* Where it can be computed, the exact optimum: the reference becomes the proven one. */
+    out->bnb_excess_max = 0.0;
+    for (int i = 0; i < done && problems[i].n_vars <= BNB_MAX_VARS; ++i) {
+        const double t0 = now_s();
+        const bnb_result_t b = bnb_solve(&problems[i], BNB_TOL, BNB_SPLITS, bnb_heap, BNB_CAP,
+                                         ref[i], problems[i].x0);
+        bnb_times[out->bnb_tried++] = now_s() - t0;
+        if (b.splits > out->bnb_splits_max)
+            out->bnb_splits_max = b.splits;
+        if (!b.proven)
+            continue;
+        ++out->bnb_proven;
+        out->bnb_excess_max = fmax(out->bnb_excess_max, (ref[i] - b.best) / b.best);
+        ref[i] = fmin(ref[i], b.best);
+    }
+    if (out->bnb_tried > 0) {
+        out->bnb_t_med = quantile(bnb_times, out->bnb_tried, 0.5);
+        out->bnb_t_p99 = quantile(bnb_times, out->bnb_tried, 0.99);
+    }
     for (int m = 0; m < N_METHODS; ++m) {
         out->by_evals[m] = figures_of(cost_e[m], time_e[m], evals_e[m], done);
         out->by_time[m] = figures_of(cost_t[m], time_t_[m], evals_t[m], done);
@@ -379,6 +412,13 @@ static void print_set(const set_result_t *r)
                "(%.0f / %.0f evaluations' worth), deadline hit %d times\n",
                r->chain_t_med * 1e6, r->chain_t_p99 * 1e6, r->chain_t_med * 1e9 / r->eval_ns,
                r->chain_t_p99 * 1e9 / r->eval_ns, r->chain_deadline_hits);
+    if (r->bnb_tried > 0)
+        printf("   branch and bound (interval bounds over leaf boxes): optimum proven within "
+               "%.0e on %d of %d instances (most splits %ld, median %.1f ms, p99 %.1f ms); "
+               "the best known was above it by at most %.2e%%; gaps below are against it "
+               "where proven\n",
+               BNB_TOL, r->bnb_proven, r->bnb_tried, r->bnb_splits_max, r->bnb_t_med * 1e3,
+               r->bnb_t_p99 * 1e3, 100.0 * r->bnb_excess_max);
     const double ga_t = r->by_evals[GA_METHOD].t_med;
     for (int pass = 0; pass < 2; ++pass) {
         if (pass == 0)
@@ -428,7 +468,7 @@ static int write_json(const char *path, const set_result_t *sets, int n_sets, do
     fprintf(f, "  \"reference\": \"per instance, the best value of any run, including the "
                "default strategy from %d other seeds with max(%d x budget, %ld) evaluations "
                "(soccer: %d x budget, and a 720 x 61 grid); the best known, not a proven "
-               "optimum\",\n",
+               "optimum, except where branch_and_bound proved one (then that)\",\n",
             REF_SEEDS, REF_FACTOR, REF_MIN, REF_FACTOR);
     fprintf(f, "  \"total_s\": %.3f,\n  \"sets\": [\n", total_s);
     for (int s = 0; s < n_sets; ++s) {
@@ -441,6 +481,12 @@ static int write_json(const char *path, const set_result_t *sets, int n_sets, do
             fprintf(f, "     \"chain_default\": {\"time_median_s\": %.9g, \"time_p99_s\": %.9g, "
                        "\"deadline_hits\": %d},\n",
                     r->chain_t_med, r->chain_t_p99, r->chain_deadline_hits);
+        if (r->bnb_tried > 0)
+            fprintf(f, "     \"branch_and_bound\": {\"tol\": %g, \"tried\": %d, "
+                       "\"proven\": %d, \"splits_max\": %ld, \"time_median_s\": %.9g, "
+                       "\"time_p99_s\": %.9g, \"best_known_excess_max\": %.9g},\n",
+                    BNB_TOL, r->bnb_tried, r->bnb_proven, r->bnb_splits_max, r->bnb_t_med,
+                    r->bnb_t_p99, r->bnb_excess_max);
         const double ga_t = r->by_evals[GA_METHOD].t_med;
         for (int pass = 0; pass < 2; ++pass) {
             fprintf(f, "     \"%s\": {", pass == 0 ? "equal_evals" : "equal_time");

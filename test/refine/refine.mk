@@ -2,10 +2,11 @@
 # (`include test/refine/refine.mk`); paths relative to the repository.
 #   make test-refine    cmocka tests of runtime/src/refine (options, problems, determinism,
 #                       budget, deadline, both strategies on known optima, sr_refine_chain,
-#                       no heap: malloc & co. wrapped and counted), then the same tests
-#                       built with ASan + UBSan, and under valgrind
-#   make bench-refine   build/bin/bench_refine: optimality gap and wall time against NLopt,
-#                       build/bench/refine.json
+#                       no heap: malloc & co. wrapped and counted; the benchmark's branch
+#                       and bound, bnb.h), then the same tests built with ASan + UBSan, and
+#                       under valgrind
+#   make bench-refine   build/bin/bench_refine: optimality gap (against the exact optimum on
+#                       the soccer chain) and wall time against NLopt, build/bench/refine.json
 # The core library comes from runtime/runtime.mk; NLopt is linked into the benchmark only.
 
 REFINE_BUILD  := $(BUILD)/refine
@@ -28,7 +29,7 @@ NLOPT_LIBS     = $(shell pkg-config --libs nlopt)
 
 .PHONY: test-refine bench-refine
 
-$(REFINE_BUILD)/test_refine.o: test/refine/test_refine.c test/refine/refine_problems.h
+$(REFINE_BUILD)/test_refine.o: test/refine/test_refine.c test/refine/refine_problems.h test/refine/bnb.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_BASE) $(REFINE_INC) -MMD -MP -c $< -o $@
 
@@ -36,7 +37,7 @@ $(REFINE_TEST): $(REFINE_BUILD)/test_refine.o $(REFINE_CORE)
 	$(CC) -o $@ $< $(REFINE_CORE) $(REFINE_WRAP) $(CMOCKA_LIBS) -lm
 
 # The tests and the whole core built with ASan + UBSan; any report is fatal.
-$(REFINE_SAN): test/refine/test_refine.c test/refine/refine_problems.h $(REFINE_CORE_SRCS) \
+$(REFINE_SAN): test/refine/test_refine.c test/refine/refine_problems.h test/refine/bnb.h $(REFINE_CORE_SRCS) \
                $(REFINE_CORE_HDRS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_BASE) -O1 -fsanitize=address,undefined -fno-sanitize-recover=all \
@@ -44,7 +45,7 @@ $(REFINE_SAN): test/refine/test_refine.c test/refine/refine_problems.h $(REFINE_
 	    $(CMOCKA_LIBS) -lm
 
 # clock_gettime needs POSIX; the benchmark alone.
-$(REFINE_BUILD)/bench_refine.o: test/refine/bench_refine.c test/refine/refine_problems.h
+$(REFINE_BUILD)/bench_refine.o: test/refine/bench_refine.c test/refine/refine_problems.h test/refine/bnb.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_BASE) -D_POSIX_C_SOURCE=200809L $(NLOPT_CFLAGS) $(REFINE_INC) -MMD -MP \
 	    -c $< -o $@
