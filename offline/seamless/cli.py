@@ -258,7 +258,7 @@ def _parser():
                    "what the committed logs generate")
     t.add_argument("--planned", action="store_true", help="also offer the soccer actions' "
                    "planned transforms (the controller's own time estimate as a feature) to "
-                   "the cross-validated choice: more accurate models, predictions about 30 "
+                   "the cross-validated choice: more accurate models, predictions about 20 "
                    "times slower; not the shipped models (docs/refinement.md)")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_cmd_train)

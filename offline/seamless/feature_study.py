@@ -22,7 +22,7 @@ predicting as the runtime does (C features, clamping; ActionModel.predict_params
     planned    `seamless train --planned`: also the planned transforms, whose last feature
                is the controller's own time estimate (sr_actions_plan_time, sr/actions.h)
 
-The planned models are not shipped: a prediction costs about 30 of the shipped ones
+The planned models are not shipped: a prediction costs about 20 of the shipped ones
 (`make bench-models`), beyond the refiner's time goals (docs/refinement.md, "What the
 models miss").
 """

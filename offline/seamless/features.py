@@ -65,7 +65,7 @@ REACH = Transform("reach", 4, 8, ("d_pan", "d_tilt", "u0_pan", "u0_tilt", "u1_pa
                                   "u1_tilt", "d_max"))
 # The lead-pose features and the controller's own time estimate (sr_actions_plan_time), one
 # kind per soccer action: the estimate plans with that action's limits. More accurate models
-# at about 30 times the prediction cost, so offered to training only on request
+# at about 20 times the prediction cost, so offered to training only on request
 # (`seamless train --planned`, docs/refinement.md "What the models miss").
 _PLANNED_FEATURES = _P2P_FEATURES + ("t_plan",)
 PLANNED_GOTO_POSE = Transform("planned_goto_pose", 5, 8, _PLANNED_FEATURES)

@@ -37,7 +37,7 @@
  * The estimate carries the path geometry (which Dubins word, how much turning at which
  * speed) that the tree otherwise has to approximate from the pose features. It uses libm
  * (not the tables below) and mirrors to within rounding, not bit for bit. It costs about
- * 30 predictions (make bench-models).
+ * 20 predictions (make bench-models).
  *
  * Reach transform (the arm's reach action), parameters (q0 pan, q0 tilt, v0 pan, v0 tilt,
  * q1 pan, q1 tilt, v1 pan, v1 tilt):

@@ -318,6 +318,19 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
 
 /* ---- the controller's estimate --------------------------------------------------------- */
 
+/* A lower bound of sr_plan_time for a path of length len: no faster than accelerating from
+ * v0 (at most v_max) at lim->accel up to v_max and holding it, whatever the path's caps, its
+ * braking and its lead (each only adds time). */
+static double least_time(const sr_actions_limits_t *lim, double v0, double len)
+{
+    const double v_top = fmax(lim->v_max, 1e-3); /* 1e-3: segment_time's least speed */
+    const double u = fmin(v0, v_top);
+    const double ramp = (v_top * v_top - u * u) / (2.0 * lim->accel);
+    if (len <= ramp)
+        return (sqrt(u * u + 2.0 * lim->accel * len) - u) / lim->accel;
+    return (v_top - u) / lim->accel + (len - ramp) / v_top;
+}
+
 sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
                                const double params[SR_ACTIONS_N_PARAMS], double *seconds)
 {
@@ -346,13 +359,27 @@ sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
         .v0 = params[SR_ACTIONS_P_VTRA],
         .v_goal = params[SR_ACTIONS_P_VTRAG],
     };
+    /* The six words, shortest first; one whose length alone takes as long as the best time
+     * so far (least_time) cannot beat it, nor can any longer one: the same minimum as
+     * timing all six (a margin of 1e-9 keeps rounding out of that). */
     const double r = sr_plan_radius(&lim, 0);
-    double best = INFINITY;
+    sr_plan_frame_t frame;
+    sr_plan_frame(pb.start, pb.target, &frame);
+    sr_plan_path_t paths[SR_PLAN_N_WORDS];
+    int n = 0;
     for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
-        sr_plan_path_t path;
-        if (sr_plan_dubins(w, r, pb.start, pb.target, &path))
-            best = fmin(best, sr_plan_time(&pb, &path));
+        if (!sr_plan_dubins_in(&frame, w, r, pb.start, &paths[n]))
+            continue;
+        for (int j = n++; j > 0 && paths[j - 1].length > paths[j].length; --j) {
+            const sr_plan_path_t t = paths[j];
+            paths[j] = paths[j - 1];
+            paths[j - 1] = t;
+        }
     }
+    double best = INFINITY;
+    for (int j = 0; j < n && least_time(&lim, pb.v0, paths[j].length) < best * (1.0 + 1e-9);
+         ++j)
+        best = fmin(best, sr_plan_time(&pb, &paths[j]));
     /* LSL and RSR exist between any two poses (their p2 is a squared distance); only if
      * rounding refused all six would there be no estimate, then 0. */
     *seconds = isfinite(best) ? best : 0.0;

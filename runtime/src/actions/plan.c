@@ -40,10 +40,26 @@ double sr_plan_radius(const sr_actions_limits_t *lim, int i)
     return lim->r_min * pow(lim->r_max / lim->r_min, f);
 }
 
-/* Normalised segment lengths (t, p, q) of a word; false if it does not exist. */
-static bool word_lengths(int w, double d, double a, double b, double out[3])
+void sr_plan_frame(sr_actions_pose_t a, sr_actions_pose_t b, sr_plan_frame_t *f)
 {
-    const double sa = sin(a), sb = sin(b), ca = cos(a), cb = cos(b), cab = cos(a - b);
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double theta = atan2(dy, dx);
+    f->dist = sqrt(dx * dx + dy * dy);
+    f->a = mod2pi(a.phi - theta);
+    f->b = mod2pi(b.phi - theta);
+    f->sa = sin(f->a);
+    f->sb = sin(f->b);
+    f->ca = cos(f->a);
+    f->cb = cos(f->b);
+    f->cab = cos(f->a - f->b);
+}
+
+/* Normalised segment lengths (t, p, q) of a word at d = dist / r; false if it does not
+ * exist. */
+static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3])
+{
+    const double a = f->a, b = f->b;
+    const double sa = f->sa, sb = f->sb, ca = f->ca, cb = f->cb, cab = f->cab;
     double p2, th, tmp;
     switch (w) {
     case SR_PLAN_LSL:
@@ -113,11 +129,18 @@ bool sr_plan_dubins(int word, double r, sr_actions_pose_t a, sr_actions_pose_t b
 {
     if (word < 0 || word >= SR_PLAN_N_WORDS || !(r > 0.0))
         return false;
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    const double theta = atan2(dy, dx);
-    const double d = sqrt(dx * dx + dy * dy) / r;
+    sr_plan_frame_t f;
+    sr_plan_frame(a, b, &f);
+    return sr_plan_dubins_in(&f, word, r, a, out);
+}
+
+bool sr_plan_dubins_in(const sr_plan_frame_t *f, int word, double r, sr_actions_pose_t a,
+                       sr_plan_path_t *out)
+{
+    if (word < 0 || word >= SR_PLAN_N_WORDS || !(r > 0.0))
+        return false;
     double n[3];
-    if (!word_lengths(word, d, mod2pi(a.phi - theta), mod2pi(b.phi - theta), n))
+    if (!word_lengths(word, f->dist / r, f, n))
         return false;
     /* Already on the first arc's end (rounding): no full circle. */
     if (n[0] > SR_TWO_PI - 1e-9)
@@ -294,11 +317,13 @@ bool sr_plan_choose(const sr_plan_problem_t *pb, sr_plan_path_t *out)
     sr_plan_path_t cand[N_CAND];
     int order[N_CAND];
     int n = 0;
+    sr_plan_frame_t f;
+    sr_plan_frame(pb->start, pb->target, &f);
     for (int i = 0; i < SR_PLAN_N_RADII; ++i) {
         const double r = sr_plan_radius(pb->lim, i);
         for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
             sr_plan_path_t *c = &cand[n];
-            if (!sr_plan_dubins(w, r, pb->start, pb->target, c))
+            if (!sr_plan_dubins_in(&f, w, r, pb->start, c))
                 continue;
             c->radius = i;
             c->time = sr_plan_time(pb, c);

@@ -35,12 +35,25 @@ typedef struct {
     double ball_x, ball_y, margin;
 } sr_plan_problem_t;
 
+/* The frame of the Dubins closed forms between two poses, shared by every word and radius:
+ * the distance, and the start and goal headings relative to the line between them (a, b,
+ * in [0, 2 pi)) with their sines and cosines. */
+typedef struct {
+    double dist, a, b, sa, sb, ca, cb, cab;
+} sr_plan_frame_t;
+
+void sr_plan_frame(sr_actions_pose_t a, sr_actions_pose_t b, sr_plan_frame_t *f);
+
 /* Radius i of n, geometric from lim->r_min to lim->r_max. */
 double sr_plan_radius(const sr_actions_limits_t *lim, int i);
 
 /* The Dubins path of word w and radius r from a to b: false if the word does not exist. */
 bool sr_plan_dubins(int word, double r, sr_actions_pose_t a, sr_actions_pose_t b,
                     sr_plan_path_t *out);
+
+/* The same from a's frame to b (sr_plan_frame), the same bits. */
+bool sr_plan_dubins_in(const sr_plan_frame_t *f, int word, double r, sr_actions_pose_t a,
+                       sr_plan_path_t *out);
 
 /* The pose s metres along the path from start (s clamped to the path). */
 sr_actions_pose_t sr_plan_pose_at(const sr_plan_path_t *path, sr_actions_pose_t start, double s);
