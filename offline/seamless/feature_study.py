@@ -33,6 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .experiment import oracle_share
 from .models import train_shipped
 
 ACTION_TYPES = ("approachBall", "dribbleBall")
@@ -69,8 +70,8 @@ def oracle_grids(result_path):
 
 
 def _share(greedy, picked, oracle):
-    g, p, o = (np.asarray(v, dtype=float) for v in (greedy, picked, oracle))
-    return float((g - p).sum() / (g - o).sum()) if (g - o).sum() > 0 else None
+    """The experiment's aggregate oracle share, for a pick in place of refined."""
+    return oracle_share(greedy, picked, oracle)["aggregate"]
 
 
 def run(result_paths):

@@ -41,6 +41,8 @@
 #include "sr/features.h"
 #include "sr/model.h"
 #include "sr/refine.h"
+/* The transform's own lead of each pose kind (private to the runtime). */
+#include "../../runtime/src/features/transform.h"
 
 #define BNB_PI 0x1.921fb54442d18p+1
 #define BNB_TWO_PI 0x1.921fb54442d18p+2
@@ -154,13 +156,9 @@ static inline bnb_iv_t bnb_atan2(bnb_iv_t dy, bnb_iv_t dx)
 static inline int bnb_features(int32_t kind, const bnb_iv_t p[8],
                                bnb_iv_t f[BNB_MAX_FBOXES][SR_FEATURES_P2P_N])
 {
-    double lead;
-    switch (kind) {
-    case SR_FEATURES_POSE_TO_POSE: lead = 0.0; break;
-    case SR_FEATURES_LEAD_POSE_50CM: lead = 0.5; break;
-    case SR_FEATURES_LEAD_POSE_30CM: lead = 0.3; break;
-    default: return 0;
-    }
+    const double lead = sr_tf_lead_of(kind);
+    if (lead < 0.0 || sr_features_count(kind) != SR_FEATURES_P2P_N) /* not the planned kinds */
+        return 0;
     const bnb_iv_t qx = bnb_sub(p[4], bnb_scale(lead, bnb_cos(p[6])));
     const bnb_iv_t qy = bnb_sub(p[5], bnb_scale(lead, bnb_sin(p[6])));
     const bnb_iv_t dx = bnb_sub(qx, p[0]), dy = bnb_sub(qy, p[1]);

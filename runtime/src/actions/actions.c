@@ -85,17 +85,27 @@ sr_status sr_actions_start_params(int32_t type, const sr_actions_state_t *s,
     return SR_OK;
 }
 
+/* A soccer type and finite parameters: the checks of every entry taking an action's
+ * parameters. */
+static sr_status check_params(int32_t type, const double params[SR_ACTIONS_N_PARAMS])
+{
+    if (!sr_actions_type_soccer(type))
+        return SR_E_ACTION_TYPE;
+    for (int i = 0; i < SR_ACTIONS_N_PARAMS; ++i)
+        if (!isfinite(params[i]))
+            return SR_E_NOT_FINITE;
+    return SR_OK;
+}
+
 sr_status sr_actions_start(sr_actions_t *a, const sr_config_t *cfg, int32_t type,
                            const double params[SR_ACTIONS_N_PARAMS],
                            const sr_actions_cmd_t *prev)
 {
     if (a == NULL || cfg == NULL || params == NULL || prev == NULL)
         return SR_E_ARG;
-    if (!sr_actions_type_soccer(type))
-        return SR_E_ACTION_TYPE;
-    for (int i = 0; i < SR_ACTIONS_N_PARAMS; ++i)
-        if (!isfinite(params[i]))
-            return SR_E_NOT_FINITE;
+    const sr_status st = check_params(type, params);
+    if (st != SR_OK)
+        return st;
     a->cfg = cfg;
     a->type = (sr_actions_type)type;
     for (int i = 0; i < 4; ++i)
@@ -336,11 +346,9 @@ sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
 {
     if (params == NULL || seconds == NULL)
         return SR_E_ARG;
-    if (!sr_actions_type_soccer(type))
-        return SR_E_ACTION_TYPE;
-    for (int i = 0; i < SR_ACTIONS_N_PARAMS; ++i)
-        if (!isfinite(params[i]))
-            return SR_E_NOT_FINITE;
+    const sr_status st = check_params(type, params);
+    if (st != SR_OK)
+        return st;
     sr_config_t defaults;
     if (cfg == NULL) {
         sr_config_default(&defaults);
