@@ -43,7 +43,8 @@ $(DEPS_STAMP): requirements.txt
 	fi
 	@test -x $(PY) || python3 -m venv $(VENV)
 	@$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
-	@$(PY) -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation -e offline
+	@$(PY) -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation \
+	    -e offline -e codegen
 	@rm -f $(VENV)/.deps-*; touch $@
 
 # ---- LCM bindings -------------------------------------------------------------------------
@@ -91,7 +92,7 @@ demo: all
 	@$(VENV)/bin/seamless demo
 
 test: all test-runtime test-fuzz test-refine test-sim test-models check-models check-bindings \
-      test-shim test-python
+      test-shim test-layers test-python
 
 # Action models: babble the shipped actions in the simulator, train, generate the C into
 # runtime/models/ (logs and babbling summaries in runtime/models/data/). Commit the result.
@@ -116,7 +117,7 @@ check-models: all
 # Timing figures, each against a baseline measured in the same run (build/bench/*.json).
 .PHONY: bench
 bench: all bench-models bench-refine
-	@$(PY) -m seamless.bench
+	@$(PY) -m seamless.study.bench
 
 .PHONY: clean
 clean:

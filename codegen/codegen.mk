@@ -10,7 +10,7 @@
 #                      a baseline measured in the same run
 #
 # The tests and the benchmark use models trained on the synthetic navigation set
-# (offline/seamless/synthetic.py), generated into build/model/gen/, never into
+# (offline/seamless/learn/synthetic.py), generated into build/model/gen/, never into
 # runtime/models/: the committed models come from babbling logs (`make models`).
 
 BUILD       ?= build
@@ -27,9 +27,9 @@ MODEL_OBJS    := $(patsubst runtime/src/%.c,$(MODEL_BUILD)/obj/%.o,$(MODEL_SRCS)
 MODEL_LIB     := $(MODEL_BUILD)/libsr_model.so
 MODEL_GEN     := $(MODEL_BUILD)/gen
 MODEL_GEN_STAMP := $(MODEL_GEN)/.stamp
-MODEL_PY_SRCS := $(wildcard offline/seamless/modeltree.py offline/seamless/codegen.py \
-                   offline/seamless/train.py offline/seamless/synthetic.py \
-                   offline/seamless/features.py)
+MODEL_PY_SRCS := $(wildcard offline/seamless/learn/modeltree.py codegen/seamless_codegen/*.py \
+                   offline/seamless/learn/train.py offline/seamless/learn/synthetic.py \
+                   offline/seamless/learn/features.py)
 MODEL_TESTS   := features model generated
 MODEL_TEST_BINS := $(foreach t,$(MODEL_TESTS),$(MODEL_BUILD)/test/test_$(t))
 MODEL_INC     := -Iruntime/include
@@ -49,7 +49,7 @@ model-lib: $(MODEL_LIB)
 # Synthetic models of the soccer actions (test data only), made by the real pipeline.
 $(MODEL_GEN_STAMP): $(MODEL_LIB) $(MODEL_PY_SRCS)
 	@mkdir -p $(MODEL_GEN)
-	SEAMLESS_MODEL_LIB=$(MODEL_LIB) $(PY) -m seamless.train --synthetic 750 --seed 1 \
+	SEAMLESS_MODEL_LIB=$(MODEL_LIB) $(PY) -m seamless.learn.train --synthetic 750 --seed 1 \
 	    --out $(MODEL_GEN)
 	@touch $@
 
@@ -103,4 +103,4 @@ $(MODEL_BENCH): test/model/bench_model.c $(MODEL_OBJS) $(SHIPPED_MODEL_SRCS)
 
 bench-models: $(MODEL_BENCH)
 	$(MODEL_BENCH)
-	SEAMLESS_MODEL_LIB=$(MODEL_LIB) $(PY) -m seamless.bench_models
+	SEAMLESS_MODEL_LIB=$(MODEL_LIB) $(PY) -m seamless.study.bench_models

@@ -18,7 +18,7 @@ def run_cli(*args, timeout=300):
 
 def run_in_netns(script, *args, timeout=120):
     """Run a Python test script in a private network namespace of its own."""
-    return subprocess.run([str(PYTHON), "-m", "seamless.netns", str(PYTHON), str(script),
+    return subprocess.run([str(PYTHON), "-m", "seamless.run.netns", str(PYTHON), str(script),
                            *map(str, args)], capture_output=True, text=True, timeout=timeout,
                           cwd=ROOT)
 

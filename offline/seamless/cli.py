@@ -4,13 +4,14 @@ import json
 import sys
 from pathlib import Path
 
-from . import netns
-from .scenario import ScenarioError
+from seamless.run import netns
+from seamless.domain.scenario import ScenarioError
 
 
 def _cmd_episode(args):
-    from . import episode, scenario
-    from .session import Session
+    from seamless.run import episode
+    from seamless.domain import scenario
+    from seamless.run.session import Session
     sc = scenario.load(args.scenario)      # validate before any process starts
     again = netns.reexec_inside()
     if again is not None:
@@ -31,7 +32,7 @@ def _cmd_episode(args):
 
 
 def _cmd_demo(args):
-    from . import demo
+    from seamless.study import demo
     again = netns.reexec_inside()
     if again is not None:
         return again
@@ -39,7 +40,7 @@ def _cmd_demo(args):
 
 
 def _cmd_babble(args):
-    from . import babble
+    from seamless.learn import babble
     if args.external is None:   # simulators here: in a private network namespace
         again = netns.reexec_inside()
         if again is not None:
@@ -67,7 +68,7 @@ def _cmd_babble(args):
 
 
 def _cmd_babble_all(args):
-    from . import models
+    from seamless.learn import models
     again = netns.reexec_inside()
     if again is not None:
         return again
@@ -78,7 +79,7 @@ def _cmd_babble_all(args):
 
 
 def _cmd_train(args):
-    from . import models
+    from seamless.learn import models
     figures, reports, stale = models.train_all(check=args.check, planned=args.planned)
     for action, report in reports.items():
         for line in report.lines():
@@ -96,7 +97,7 @@ def _cmd_train(args):
 
 
 def _cmd_models(args):
-    from . import models
+    from seamless.learn import models
     figures = models.manifest()
     if args.json:
         print(json.dumps([{k: f[k] for k in ("action", "n", "gathering_wall_time_s",
@@ -108,19 +109,21 @@ def _cmd_models(args):
 
 
 def _cmd_experiment(args):
-    from . import experiment
+    from seamless.domain import soccer
+    from seamless.study import experiment
     if args.domain == "arm":
-        from . import arm
+        from seamless.study import arm_experiment
         again = netns.reexec_inside()
         if again is not None:
             return again
-        res = arm.experiment(args.out or "build/experiment/arm",
-                             figures=not args.no_figures, progress=not args.json)
+        res = arm_experiment.run(args.out or "build/experiment/arm",
+                                 figures=not args.no_figures, progress=not args.json)
         if args.json:
             print(json.dumps({k: v for k, v in res.items() if k != "runs"}, indent=2))
         else:
-            print(arm.text_report(res))
+            print(arm_experiment.text_report(res))
         return 0
+    v_lo, v_hi = soccer.DRIBBLE_ENTRY_SPEED
     try:
         speeds = tuple(float(v) for v in args.oracle_speeds.split(",")) \
             if args.oracle_speeds else experiment.ORACLE_SPEEDS
@@ -128,12 +131,13 @@ def _cmd_experiment(args):
         speeds = ()
     if args.episodes < 1 or args.oracle < 0 or args.oracle_angles < 1 or \
             args.oracle_rounds < 0 or not speeds or \
-            any(not 0.0 <= v <= 0.3 for v in speeds) or \
+            any(not v_lo <= v <= v_hi for v in speeds) or \
             (args.sensor_noise is not None and not 0.0 <= args.sensor_noise <= 0.5) or \
             (args.refine_evals is not None and args.refine_evals < 1) or \
             (args.refine_deadline_us is not None and args.refine_deadline_us < 1):
         print("seamless: experiment: --episodes >= 1, --oracle >= 0, --oracle-angles >= 1, "
-              "--oracle-rounds >= 0, --oracle-speeds in [0, 0.3], --sensor-noise in [0, 0.5], "
+              f"--oracle-rounds >= 0, --oracle-speeds in [{v_lo:g}, {v_hi:g}], "
+              "--sensor-noise in [0, 0.5], "
               "--refine-evals >= 1, --refine-deadline-us >= 1", file=sys.stderr)
         return 2
     again = netns.reexec_inside()
@@ -155,7 +159,8 @@ def _cmd_experiment(args):
 
 
 def _cmd_plan(args):
-    from . import anchoring, bindings, pddl, plan_node, planner, scenario
+    from seamless.plan import anchoring, bindings, pddl, node as plan_node, planner
+    from seamless.domain import scenario
     try:
         sc = scenario.load(args.scenario) if args.scenario else None
         belief, symbols = anchoring.task_world(
@@ -189,9 +194,9 @@ def _cmd_plan(args):
 
 
 def _cmd_bindings(args):
-    from . import bindings
+    from seamless.plan import bindings
     try:
-        names, stale = bindings.write(check=args.check)
+        names, stale = bindings.generate(check=args.check)
     except bindings.BindingError as exc:
         print(f"seamless: {exc}", file=sys.stderr)
         return 2

@@ -1,6 +1,5 @@
-"""Where the project's build products are, seen from the installed package."""
+"""Where the project's files and build products are, seen from the installed package."""
 import os
-import sys
 from pathlib import Path
 
 # The package is installed editable from offline/, so the checkout is two levels up.
@@ -11,17 +10,15 @@ SR_SIM = BIN / "sr_sim"
 SR_SIM_ARM = BIN / "sr_sim_arm"
 SR_RUNTIME = BIN / "sr_runtime"
 LCM_PYTHON = BUILD / "lcm" / "python"
+# The C libraries Python calls (seamless.native loads them).
+RUNTIME_LIB = BUILD / "runtime" / "libsr_runtime.so"
+MODEL_LIB = BUILD / "model" / "libsr_model.so"          # codegen/codegen.mk: make model-lib
+SHIM_LIB = BUILD / "shim" / "libsr_arm_kin.so"
 SCENARIOS = ROOT / "scenarios"
-
-
-def import_lcm_types():
-    """Make the generated `srmsg` message package importable (it lives in build/, made by make)."""
-    if not (LCM_PYTHON / "srmsg" / "__init__.py").exists():
-        raise RuntimeError(f"LCM bindings missing in {LCM_PYTHON}: run `make` first")
-    if str(LCM_PYTHON) not in sys.path:
-        sys.path.insert(0, str(LCM_PYTHON))
-    import srmsg
-    return srmsg
+DOMAINS = ROOT / "offline" / "domains"                  # PDDL domains, bindings, worlds
+MODEL_DIR = ROOT / "runtime" / "models"                 # the generated action models
+MODEL_DATA = MODEL_DIR / "data"                         # ... and the logs they came from
+BINDINGS_DIR = ROOT / "runtime" / "bindings"            # the generated binding tables
 
 
 def require_binaries():

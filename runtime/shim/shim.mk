@@ -53,7 +53,7 @@ SHIM_SHARED   := $(SHIM_BUILD)/libsr_arm_kin.so
 
 shim: $(SHIM_LIB) $(SHIM_SHARED)
 
-# For Python (ctypes: offline/seamless/letters.py maps letters into joint space with it).
+# For Python (ctypes: seamless.domain.letters maps letters into joint space with it).
 $(SHIM_BUILD)/pic/status.o: $(SHIM_STATUS)
 	@mkdir -p $(@D)
 	$(CC) $(SHIM_CFLAGS) -fPIC $(SHIM_INC) -c $< -o $@

@@ -13,7 +13,8 @@ import time
 
 import lcm
 
-from seamless.paths import SR_RUNTIME, SR_SIM_ARM, import_lcm_types
+from seamless.native import import_lcm_types
+from seamless.paths import SR_RUNTIME, SR_SIM_ARM
 
 URL = "udpm://239.255.76.67:7667?ttl=0"
 WAY_POINTS = [(-0.6, -0.3), (-0.1, 0.2), (0.4, 0.6), (0.9, 0.3)]

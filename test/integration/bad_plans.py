@@ -12,10 +12,11 @@ import time
 
 import lcm
 
-from seamless import anchoring, plan_node, scenario
+from seamless.domain import scenario
+from seamless.plan import anchoring, node as plan_node
 from seamless.paths import SCENARIOS
-from seamless.runtime_lib import status_name
-from seamless.session import Session, reset_message
+from seamless.native import status_name
+from seamless.run.session import Session, reset_message
 
 SC = scenario.load(SCENARIOS / "plan" / "soccer_dribble.json")
 TASK = SC.plan

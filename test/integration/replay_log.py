@@ -6,7 +6,7 @@ import time
 
 import lcm
 
-from seamless.paths import import_lcm_types
+from seamless.native import import_lcm_types
 
 sr = import_lcm_types()
 log = sys.argv[1]

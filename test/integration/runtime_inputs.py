@@ -10,9 +10,10 @@ import time
 
 import lcm
 
-from seamless import soccer
-from seamless.paths import SR_RUNTIME, import_lcm_types
-from seamless.scenario import parse
+from seamless.domain import soccer
+from seamless.native import import_lcm_types
+from seamless.paths import SR_RUNTIME
+from seamless.domain.scenario import parse
 
 sr = import_lcm_types()
 lc = lcm.LCM("udpm://239.255.76.67:7667?ttl=0")

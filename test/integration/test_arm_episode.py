@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from seamless.runtime_lib import status_name
+from seamless.native import status_name
 
 SCRIPT = Path(__file__).with_name("arm_episode.py")
 TOL_Q, TOL_V = 0.02, 0.10        # the reach's post-condition (sr/reach.h)

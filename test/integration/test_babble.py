@@ -2,7 +2,7 @@
 the number of parallel instances, and rows that read back."""
 import json
 
-from seamless import execlog
+from seamless.learn import execlog
 
 
 def test_babble_log_is_deterministic_and_reads_back(cli, tmp_path):

@@ -7,7 +7,8 @@ from pathlib import Path
 import lcm
 import pytest
 
-from seamless.paths import SCENARIOS, import_lcm_types
+from seamless.native import import_lcm_types
+from seamless.paths import SCENARIOS
 
 SCENARIO = SCENARIOS / "soccer" / "paper_figure1.json"
 

@@ -2,7 +2,7 @@
 import json
 from pathlib import Path
 
-from seamless.runtime_lib import status_name
+from seamless.native import status_name
 
 SCRIPT = Path(__file__).with_name("runtime_inputs.py")
 

@@ -10,7 +10,7 @@ import pytest
 
 from seamless.paths import BIN
 
-PYTHON_NETNS = [".venv/bin/python", "-m", "seamless.netns"]
+PYTHON_NETNS = [".venv/bin/python", "-m", "seamless.run.netns"]
 
 
 def runtime(*args, timeout=10):

@@ -7,7 +7,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from seamless import arm, letters
+from seamless.domain import arm, letters
 
 
 def test_font_has_every_capital_within_a_chain():

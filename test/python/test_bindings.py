@@ -9,9 +9,10 @@ import sys
 
 import pytest
 
-from seamless import anchoring, bindings, plan_node, planner, soccer
-from seamless.paths import import_lcm_types
-from seamless.scenario import Pose, Scenario
+from seamless.domain import soccer
+from seamless.plan import anchoring, bindings, node as plan_node, planner
+from seamless.native import import_lcm_types
+from seamless.domain.scenario import Pose, Scenario
 
 DOMAINS = planner.DOMAINS
 

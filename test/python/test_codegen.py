@@ -10,7 +10,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from seamless import codegen, features, synthetic, train
+from seamless.learn import features, synthetic, train
+from seamless_codegen import models as codegen
 from seamless.paths import ROOT
 
 GOLDEN = ROOT / "test" / "golden" / "codegen"
@@ -110,7 +111,7 @@ def test_banner_and_literals():
     for name, text in files.items():
         assert text.startswith(f"/* {name}: ")
         assert "GENERATED FILE, DO NOT EDIT. Regenerate with `make models`" in text
-        assert f"generator: seamless.codegen {codegen.GENERATOR_VERSION}" in text
+        assert f"generator: seamless_codegen.models {codegen.GENERATOR_VERSION}" in text
         assert str(ROOT) not in text and "/home/" not in text and "/tmp" not in text
         assert not re.search(r"\b20\d\d-\d\d-\d\d\b", text)  # no dates
     c = files["sr_model_dribble_ball.c"]

@@ -3,8 +3,8 @@ is used."""
 import lcm
 import numpy as np
 
-from seamless import execlog
-from seamless.paths import import_lcm_types
+from seamless.learn import execlog
+from seamless.native import import_lcm_types
 
 
 def event(sr, name="approachBall", type_=2, status=0, duration=2.5, n_params=8, x=0.0):

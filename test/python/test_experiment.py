@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from seamless import experiment, predict, scenario, soccer
+from seamless.domain import scenario, soccer
+from seamless.learn import predict
+from seamless.study import experiment
 
 EPISODES = 3
 
@@ -188,7 +190,7 @@ def test_predictions_are_the_runtimes(tiny):
     e = res["episodes_detail"][0]
     rec = e["refined"]
     sc = e["scenario"]
-    pa, _ = predict.soccer_chain_params(rec["approach_start"], (sc["ball"]["x"],
+    pa, _ = soccer.chain_params(rec["approach_start"], (sc["ball"]["x"],
                                         sc["ball"]["y"]),
                                         (sc["goal"]["x"], sc["goal"]["y"], sc["goal"]["phi"]),
                                         rec["free"]["phig"], rec["free"]["vtrag"])

@@ -1,11 +1,11 @@
-"""seamless.feature_study: the oracle grid read from an experiment's JSON and the share
+"""seamless.study.feature_study: the oracle grid read from an experiment's JSON and the share
 arithmetic (the training is `seamless train`'s; the planned transform is tested in
 test_features.py)."""
 import json
 
 import pytest
 
-from seamless import feature_study
+from seamless.study import feature_study
 
 
 def _result(tmp_path, oracle_episodes):

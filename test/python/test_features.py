@@ -10,7 +10,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from seamless import features
+from seamless.learn import features
 from seamless.paths import ROOT
 
 PI = math.pi  # the double nearest pi, = SR_FEATURES_PI_

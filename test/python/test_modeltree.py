@@ -9,7 +9,7 @@ from sklearn.model_selection import GridSearchCV, cross_val_score
 from sklearn.tree import DecisionTreeRegressor
 from sklearn.utils.estimator_checks import check_estimator
 
-from seamless.modeltree import LEAF, ModelTreeRegressor
+from seamless.learn.modeltree import LEAF, ModelTreeRegressor
 
 SEED = 7
 

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from seamless import causal, pddl, planner
-from seamless.pddl import PddlError, PlanError
+from seamless.plan import causal, pddl, planner
+from seamless.plan.pddl import PddlError, PlanError
 
 ROOT = Path(__file__).resolve().parents[2]
 DOMAINS = ROOT / "offline" / "domains"
@@ -254,7 +254,7 @@ def test_wrong_type_in_plan():
 
 def test_planner_is_a_separate_process():
     """Fast Downward is GPL: nothing of it is imported into our process."""
-    code = ("import sys; from seamless import planner; "
+    code = ("import sys; from seamless.plan import planner; "
             "planner.plan(*sys.argv[1:]); "
             "bad = [m for m in sys.modules if 'downward' in m]; "
             "assert not bad, bad")

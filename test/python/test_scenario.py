@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from seamless import scenario
+from seamless.domain import scenario
 
 GOOD = {
     "format": "seamless-scenario/1", "name": "t", "domain": "soccer", "seed": 3,

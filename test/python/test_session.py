@@ -1,6 +1,6 @@
 """Pieces of the LCM session that need no processes."""
-from seamless.paths import import_lcm_types
-from seamless.session import state_epoch
+from seamless.native import import_lcm_types
+from seamless.run.session import state_epoch
 
 
 def test_state_epoch_reads_the_encoded_field():

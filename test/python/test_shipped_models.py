@@ -5,7 +5,7 @@ import ctypes
 import numpy as np
 import pytest
 
-from seamless import execlog, models, train
+from seamless.learn import execlog, models, train
 from seamless.paths import BUILD
 
 

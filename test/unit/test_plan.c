@@ -1,5 +1,5 @@
 /* Plan: the compiled binding tables validate (and broken copies do not, with their codes);
- * the paper's soccer plan instantiates into the chain offline/seamless/soccer.py chain()
+ * the paper's soccer plan instantiates into the chain offline/seamless/domain/soccer.py chain()
  * builds; the doors plan through the corridor; every rejection with its code and where
  * (err step / link); relative ranges; a producer's range intersected over two outgoing
  * links; NaN and inf in symbols, ranges and the state; the capacities.
@@ -264,7 +264,7 @@ static void soccer_plan(sr_plan_t *p)
                                    .hi = {0.3}};
 }
 
-/* offline/seamless/soccer.py chain(), transcribed: approachBall from the dribbler point of
+/* offline/seamless/domain/soccer.py chain(), transcribed: approachBall from the dribbler point of
  * the robot to the ball, phig free in HEADING, vtrag in ROBOT_SPEED; dribbleBall from the
  * ball (ids 11-14 shared) with phi in HEADING and vtra in DRIBBLE_ENTRY_SPEED, to the goal
  * pose at rest. */

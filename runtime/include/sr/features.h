@@ -3,7 +3,7 @@
  * An action model does not see raw parameters: it sees features that make the duration
  * easy to fit (Stulp et al., ICRA 2007, II.4). Each action type names one transform; a
  * domain adds its transforms here and nothing else changes. This C code is the one
- * definition: the offline toolchain calls it through ctypes (offline/seamless/features.py)
+ * definition: the offline toolchain calls it through ctypes (offline/seamless/learn/features.py)
  * to make its training rows, so training and run time cannot disagree.
  *
  * Pose-to-pose transform (goToPose, approachBall, dribbleBall), parameters

@@ -1,7 +1,7 @@
 /* sr/model.h: action models, the predicted duration of an action from its parameters.
  *
- * A model is a model tree learned offline (offline/seamless/modeltree.py) and compiled into
- * `static const` tables by the code generator (offline/seamless/codegen.py), one pair
+ * A model is a model tree learned offline (offline/seamless/learn/modeltree.py) and compiled into
+ * `static const` tables by the code generator (codegen/seamless_codegen/models.py), one pair
  * runtime/models/sr_model_<action>.{c,h} per action. This module is the one evaluator of
  * those tables:
  *
@@ -30,7 +30,7 @@ extern "C" {
 
 /* Layout version of the generated tables. The generator writes the same number into every
  * file it makes, and a mismatch is an #error there. Bump both on any change to the structs
- * below (offline/seamless/codegen.py: MODEL_ABI). */
+ * below (codegen/seamless_codegen/models.py: MODEL_ABI). */
 #define SR_MODEL_ABI 1
 
 #define SR_MODEL_MAX_TYPES 16   /* action types 0..15 have a registry slot */

@@ -1,6 +1,6 @@
 /* sr/plan.h: an anchored abstract plan, and its instantiation into an executable chain.
  *
- * The planner node (offline/seamless/plan_node.py) sends a plan as steps (ground operators
+ * The planner node (offline/seamless/plan/node.py) sends a plan as steps (ground operators
  * over anchored symbols) and causal links (docs/planning.md). The runtime turns it into a
  * chain through a domain's binding table: each operator names its controller and says
  * where each action parameter comes from; each (consumer operator, precondition) says
@@ -25,7 +25,7 @@
 extern "C" {
 #endif
 
-/* The binding tables' layout; generator (offline/seamless/bindings.py: PLAN_ABI) and
+/* The binding tables' layout; generator (offline/seamless/plan/bindings.py: PLAN_ABI) and
  * runtime must agree, and plan_t.abi carries the planner node's. */
 #define SR_PLAN_ABI 1
 

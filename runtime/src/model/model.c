@@ -1,5 +1,5 @@
 /* The model-tree evaluator (sr/model.h). The order of compares and additions here is the
- * contract with ModelTreeRegressor.predict in offline/seamless/modeltree.py: change one,
+ * contract with ModelTreeRegressor.predict in offline/seamless/learn/modeltree.py: change one,
  * change both (test/python/test_codegen.py checks them bit for bit). */
 #include "sr/model.h"
 

@@ -1,6 +1,6 @@
 /* plan: an anchored plan turned into an executable chain through a domain's binding table
  * (sr/plan.h, docs/runtime.md "Plans"). The Python reference of the same steps is
- * offline/seamless/bindings.py: instantiate(); both give the same chain.
+ * offline/seamless/plan/bindings.py: instantiate(); both give the same chain.
  *
  * Fixed memory: the chain is the caller's, everything else lives in a few bytes of stack.
  * Every index read from the plan is checked before it is used, so any bytes that decode

@@ -1,0 +1,229 @@
+"""One episode: a chain executed by the runtime on the simulator, summarised as JSON.
+
+A soccer scenario file (its fixed chain, or its PDDL task on the planning path), or a
+letter drawn by the arm. The JSON (docs/design.md, "Episode JSON"): per action its name,
+parameters (bound and chosen), predicted and executed duration; the total executed
+duration; success; and the refinement's wall time.
+"""
+import math
+
+from seamless import native
+from seamless.domain import arm, letters, soccer
+from seamless.native import status_name, status_text
+from seamless.run.session import max_ticks, reset_message
+# Success is judged by the plant, not by the runtime: the ball must end near the goal.
+BALL_GOAL_TOLERANCE = 0.30   # [m]
+ROBOT_GOAL_TOLERANCE = 0.30  # [m], a plan without a ball: the robot's centre at the end
+
+
+def run(session, scenario, mode="default", log_path=None):
+    """Execute `scenario` in `session` and return the episode's JSON object. A scenario that
+    names a PDDL problem runs the planning path (the session's runtime must run with
+    --await-plan: `runtime_args(scenario)`)."""
+    if scenario.plan is not None:
+        return run_planned(session, scenario, mode, log_path)
+    sr = session.sr
+    chain = soccer.chain(scenario, seq=0, epoch=0, mode=native.modes()[mode])
+    trace = session.run(chain, reset_message(sr, scenario), max_ticks(scenario),
+                        log_path=log_path)
+    return summarise(scenario, mode, chain, trace, log_path)
+
+
+def runtime_args(scenario):
+    """The sr_runtime options an episode of `scenario` needs."""
+    return ["--await-plan"] if scenario.plan is not None else []
+
+
+def run_planned(session, scenario, mode, log_path=None):
+    """The planning path: the runtime asks, the planner node anchors its belief state and
+    plans, the runtime instantiates the plan through its binding table and executes."""
+    from seamless.plan import bindings
+    g = scenario.goal
+    session.start_plan_node(scenario.plan, (g.x, g.y, g.phi), native.modes()[mode])
+    trace = session.run_plan(reset_message(session.sr, scenario), max_ticks(scenario),
+                             log_path=log_path)
+    if trace.plan is None:
+        raise RuntimeError(f"{scenario.source}: no plan arrived (the planner node's log: "
+                           f"{session.log_dir / 'plan_node.stderr'})")
+    st = trace.plan_requests[0].state
+    b, inst = bindings.instantiate_message(trace.plan, (st.robot_x, st.robot_y,
+                                                        st.robot_phi, st.robot_v))
+    chain = bindings.chain_message(inst, trace.plan.seq, trace.plan.epoch, native.modes()[mode])
+    out = summarise(scenario, mode, chain, trace, log_path)
+    if scenario.plan.domain != "soccer":
+        # No ball to deliver: the robot must end where the last action was to take it.
+        last = chain.actions[chain.n_actions - 1]
+        end_tick = trace.events[-1].end_tick if trace.events else None
+        final = next((s for s in trace.states if s.tick == end_tick), None)
+        err = None if final is None else math.hypot(final.robot_x - last.value[4],
+                                                    final.robot_y - last.value[5])
+        ok = len(out["actions"]) == chain.n_actions and \
+            all(a["status"] == "SR_OK" for a in out["actions"])
+        out.update(ball_goal_error=None, robot_goal_error=err,
+                   success=bool(ok and not trace.timed_out and err is not None
+                                and err <= ROBOT_GOAL_TOLERANCE))
+    names = {i: b.operators[s.op].name for i, s in enumerate(trace.plan.steps[:trace.plan.n_steps])}
+    out["plan"] = {
+        "domain": scenario.plan.domain, "problem": scenario.plan.problem,
+        "seq": trace.plan.seq,
+        "steps": [names[i] for i in range(trace.plan.n_steps)],
+        "requests": len(trace.plan_requests),
+        "request_to_plan": trace.plan_wall - trace.plan_request_wall,
+        "request_to_first_command": None if trace.first_cmd_wall is None else
+        trace.first_cmd_wall - trace.plan_request_wall,
+    }
+    return out
+
+
+def _refinement_json(rep, mode):
+    """The refinement run as an action started (refine_report_t): none in default mode;
+    status None if a greedy or refined action's report never arrived."""
+    if rep is None:
+        return {"status": "SR_OK" if mode == "default" else None, "free_values": 0,
+                "evaluations": 0, "wall_time": 0.0, "deadline_hit": False,
+                "predicted_at_start": None, "predicted_chosen": None}
+    return {
+        "status": status_name(rep.status),
+        "free_values": rep.n_vars,
+        "evaluations": rep.evals,
+        "wall_time": rep.wall_us * 1e-6,
+        "deadline_hit": bool(rep.deadline_hit),
+        "predicted_at_start": rep.cost_start if rep.n_vars else None,
+        "predicted_chosen": rep.cost if rep.n_vars else None,
+    }
+
+
+def free_ranges(chain):
+    """The range of each free id: the intersection of the ranges every action gives it,
+    as the runtime's chain validation computes it."""
+    out = {}
+    for a in chain.actions[:chain.n_actions]:
+        for i in range(a.n_params):
+            if a.is_free[i]:
+                lo, hi = out.get(a.param_id[i], (-math.inf, math.inf))
+                out[a.param_id[i]] = (max(lo, a.lo[i]), min(hi, a.hi[i]))
+    return out
+
+
+def _action_json(ev, chain_action, ranges, mode, rep=None):
+    names = soccer.PARAMS
+    n = ev.n_params
+    params = {names[i]: ev.param[i] for i in range(n)}
+    free = [{"id": ev.param_id[i], "name": names[i],
+             "range": list(ranges[ev.param_id[i]]), "value": ev.param[i]}
+            for i in range(n) if chain_action.is_free[i]]
+    return {
+        "name": ev.name,
+        "index": ev.action_index,
+        "params": params,
+        "param_ids": {names[i]: ev.param_id[i] for i in range(n)},
+        "free": free,
+        "predicted_duration": ev.predicted_duration if ev.predicted_duration >= 0 else None,
+        "refinement": _refinement_json(rep, mode),
+        "executed_duration": ev.executed_duration,
+        "start_tick": ev.start_tick,
+        "end_tick": ev.end_tick,
+        "status": status_name(ev.status),
+        "status_text": status_text(ev.status),
+    }
+
+
+def _unique_free(actions):
+    seen, out = set(), []
+    for a in actions:
+        for f in a["free"]:
+            if f["id"] not in seen:
+                seen.add(f["id"])
+                out.append(dict(f, action=a["name"]))
+    return out
+
+
+def free_values(result):
+    """{name: chosen value} of an episode's free parameters (its JSON object)."""
+    return {f["name"]: f["value"] for f in result["free_parameters"]}
+
+
+def _predicted_total(actions):
+    p = [a["predicted_duration"] for a in actions]
+    return None if not p or any(v is None for v in p) else sum(p)
+
+
+def summarise(scenario, mode, chain, trace, log_path=None):
+    reports = {rep.action_index: rep for rep in trace.refinements}
+    ranges = free_ranges(chain)
+    actions = [_action_json(ev, chain.actions[ev.action_index], ranges, mode,
+                            reports.get(ev.action_index)) for ev in trace.events]
+    # The world at the chain's last tick: the plant runs on (commanded to stand still) until
+    # the pause arrives, a number of ticks that depends on the machine's load.
+    end_tick = trace.events[-1].end_tick if trace.events else None
+    final = next((st for st in trace.states if st.tick == end_tick), None) \
+        if end_tick is not None else (trace.states[-1] if trace.states else None)
+    goal_error = math.hypot(final.ball_x - scenario.goal.x, final.ball_y - scenario.goal.y) \
+        if final is not None else None
+    all_ok = (len(actions) == chain.n_actions and all(a["status"] == "SR_OK" for a in actions))
+    success = bool(all_ok and not trace.timed_out and goal_error is not None
+                   and goal_error <= BALL_GOAL_TOLERANCE)
+    # One tick = one control period; a lock-stepped episode's time is the plant's time.
+    return {
+        "scenario": scenario.name,
+        "file": scenario.source,
+        "domain": scenario.domain,
+        "mode": mode,
+        "actions": actions,
+        # One entry per free id, from the action that chose it (the next one starts from
+        # the measured state, which it reports as executed).
+        "free_parameters": _unique_free(actions),
+        "total_executed_duration": sum(a["executed_duration"] for a in actions),
+        "success": success,
+        "ball_final": None if final is None else {"x": final.ball_x, "y": final.ball_y},
+        "ball_goal_error": goal_error,
+        "runtime_state": None if trace.final_status is None else int(trace.final_status.state),
+        "timed_out": trace.timed_out,
+        "ticks": 0 if final is None else int(final.tick),
+        "predicted_total_duration": _predicted_total(actions),
+        "refinement_wall_time": None if mode == "default" else
+        sum(a["refinement"]["wall_time"] for a in actions),
+        "refinement_evaluations": None if mode == "default" else
+        sum(a["refinement"]["evaluations"] for a in actions),
+        "wall_time": trace.wall_time,
+        "log": None if log_path is None else str(log_path),
+    }
+
+
+def run_letter(session, letter, mode="default", seq=None, velocities=None, centre=(0.0, 0.0)):
+    """Draw one letter with the arm (a session of domain "arm"); the episode's JSON
+    object."""
+    sr = session.sr
+    path = letters.joint_path(letter, centre=centre)
+    c = arm.chain(path, mode=native.modes()[mode], velocities=velocities)
+    max_ticks = 3000
+    trace = session.run(c, arm.reset_message(sr, path[0]), max_ticks, seq=seq)
+    evs = trace.events
+    ok = len(evs) == c.n_actions and all(e.status == 0 for e in evs) and not trace.timed_out
+    stops, jerk = arm.smoothness(trace.states, evs)
+    free = {}
+    for e in evs:
+        is_free = list(e.is_free)   # lcm-gen's Python decodes boolean arrays as a map
+        for i in range(e.n_params):
+            if is_free[i] and i >= 4:
+                free[e.param_id[i]] = e.param[i]
+    reports = {r.action_index: r for r in trace.refinements}
+    return {
+        "letter": letter, "mode": mode, "success": ok,
+        "way_points": len(path),
+        "total_executed_duration": sum(e.executed_duration for e in evs),
+        "predicted_total_duration": (sum(e.predicted_duration for e in evs)
+                                     if evs and all(e.predicted_duration >= 0 for e in evs)
+                                     else None),
+        "stops": stops, "interior_way_points": len(path) - 2,
+        "squared_jerk": jerk,
+        "free_velocities": {str(k): v for k, v in sorted(free.items())},
+        "refinement_wall_time": sum(r.wall_us for r in trace.refinements) * 1e-6,
+        "refinement_status": sorted({status_name(r.status) for r in reports.values()}),
+        "actions": [{"index": e.action_index, "executed_duration": e.executed_duration,
+                     "predicted_duration": e.predicted_duration,
+                     "status": status_name(e.status)} for e in evs],
+        "joint_path": [list(s.q) for s in trace.states[::2]
+                       if not evs or s.tick <= evs[-1].end_tick],
+        "wall_time": trace.wall_time,
+    }

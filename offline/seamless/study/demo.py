@@ -1,0 +1,78 @@
+"""`make demo`: the shipped soccer scenarios, each executed with the default, greedy and
+refined parameters; one table of executed times and the choices made."""
+import json
+from pathlib import Path
+
+from seamless import native
+from seamless.domain import scenario
+from seamless.paths import BUILD, SCENARIOS
+from seamless.run import episode
+from seamless.run.session import Session
+from seamless.study.stats import paired_stats
+
+MODES = native.mode_names()   # default, greedy, refined
+
+
+def run(paths=None, json_out=False, modes=MODES):
+    files = [Path(p) for p in paths] if paths else sorted((SCENARIOS / "soccer").glob("*.json"))
+    scenarios = [scenario.load(f) for f in files]
+    out_dir = BUILD / "demo"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results = []
+    with Session() as session:
+        for sc in scenarios:
+            for mode in modes:
+                results.append(episode.run(session, sc, mode=mode,
+                                           log_path=out_dir / f"{sc.name}.{mode}.lcmlog"))
+    if json_out:
+        print(json.dumps(results, indent=2))
+    else:
+        print(table(results))
+        print(summary(results))
+        print(f"\nexecution events logged in {out_dir}/<scenario>.<mode>.lcmlog")
+    return 0 if all(r["success"] for r in results) else 1
+
+
+def table(results):
+    names = []
+    for r in results:
+        for a in r["actions"]:
+            if a["name"] not in names:
+                names.append(a["name"])
+    head = (f"{'scenario':<20}{'mode':<9}" + "".join(f"{n:>14}" for n in names) +
+            f"{'total':>10}{'phig':>8}{'vtrag':>7}{'refine':>9}{'ball error':>12}  success")
+    lines = [head, "-" * len(head)]
+    for r in results:
+        by_name = {a["name"]: a["executed_duration"] for a in r["actions"]}
+        cells = "".join(f"{by_name[n]:>12.2f} s" if n in by_name else f"{'-':>14}"
+                        for n in names)
+        err = r["ball_goal_error"]
+        free = episode.free_values(r)
+        phig, vtrag = free.get("phig"), free.get("vtrag")
+        wall = r["refinement_wall_time"]
+        lines.append(
+            f"{r['scenario']:<20}{r['mode']:<9}{cells}{r['total_executed_duration']:>8.2f} s"
+            f"{'-' if phig is None else f'{phig:.2f}':>8}"
+            f"{'-' if vtrag is None else f'{vtrag:.2f}':>7}"
+            f"{'-' if wall is None else f'{wall * 1e3:.1f} ms':>9}"
+            f"{'-' if err is None else f'{err:.2f} m':>12}  "
+            f"{'yes' if r['success'] else 'NO'}")
+    return "\n".join(lines)
+
+
+def summary(results):
+    """Mean executed time per mode and refined's improvement over the others, on the
+    scenarios where every mode succeeded."""
+    by = {}
+    for r in results:
+        by.setdefault(r["scenario"], {})[r["mode"]] = r
+    ok = [m for m in by.values() if all(k in m and m[k]["success"] for k in MODES)]
+    if not ok:
+        return ""
+    times = {k: [m[k]["total_executed_duration"] for m in ok] for k in MODES}
+    vs = {base: paired_stats(times[base], times["refined"]) for base in ("greedy", "default")}
+    parts = ", ".join(f"{k} {sum(times[k]) / len(ok):.2f} s" for k in MODES)
+    return (f"\nmean over {len(ok)} scenarios: {parts}; refined is "
+            f"{100 * vs['greedy']['mean_improvement']:.1f} % faster than greedy and "
+            f"{100 * vs['default']['mean_improvement']:.1f} % faster than default "
+            f"(mean of per-scenario improvements)")
