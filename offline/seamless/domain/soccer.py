@@ -25,6 +25,22 @@ ACTIONS = ("goToPose", "approachBall", "dribbleBall")
 DRIBBLER_ACTIONS = ("approachBall", "dribbleBall")
 
 
+def random_point(rng, area, near=None, dist=None, clear=()):
+    """A random point in the area |x| <= area[0], |y| <= area[1]; near/dist: at a distance
+    in dist from near; clear: (point, d) pairs it keeps at least d from. The draws are the
+    same for a given rng whatever the caller (two uniforms an attempt)."""
+    for _ in range(10000):
+        if near is None:
+            p = (rng.uniform(-area[0], area[0]), rng.uniform(-area[1], area[1]))
+        else:
+            r, a = rng.uniform(*dist), rng.uniform(-math.pi, math.pi)
+            p = (near[0] + r * math.cos(a), near[1] + r * math.sin(a))
+        if abs(p[0]) <= area[0] and abs(p[1]) <= area[1] and \
+                all(math.hypot(p[0] - q[0], p[1] - q[1]) >= d for q, d in clear):
+            return p
+    raise RuntimeError(f"cannot place a point in the area {area[0]:g} m x {area[1]:g} m")
+
+
 def dribbler_point(x, y, phi):
     return x + DRIBBLER_OFFSET * math.cos(phi), y + DRIBBLER_OFFSET * math.sin(phi)
 

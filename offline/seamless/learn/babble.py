@@ -35,6 +35,7 @@ from seamless.run.session import Session, max_ticks, reset_message
 
 # Where babbling draws from: the field's play area less a margin for the robot to turn.
 X_HALF, Y_HALF = 7.5, 4.5
+AREA = (X_HALF, Y_HALF)
 START_SPEED_MAX = 1.0        # [m/s] the robot may already be moving when an action starts
 APPROACH_DIST = (0.5, 7.0)   # dribbler point to ball [m]
 BALL_CLEAR_OF_ROBOT = 0.5    # robot centre to ball [m]: half the chassis diagonal + r + play
@@ -56,34 +57,21 @@ class Episode:
     approach: tuple     # approachBall's arrival heading and speed (phig, vtrag)
 
 
-def _uniform_point(rng, near=None, dist=None):
-    """A point in the babbling area; if near is given, at a distance in dist from it."""
-    for _ in range(1000):
-        if near is None:
-            p = (rng.uniform(-X_HALF, X_HALF), rng.uniform(-Y_HALF, Y_HALF))
-        else:
-            r, a = rng.uniform(*dist), rng.uniform(-math.pi, math.pi)
-            p = (near[0] + r * math.cos(a), near[1] + r * math.sin(a))
-        if abs(p[0]) <= X_HALF and abs(p[1]) <= Y_HALF:
-            return p
-    raise RuntimeError("cannot place a point in the babbling area")
-
-
 def draw(action, seed, index):
     """The random parameterisation of episode `index` (independent of every other one)."""
     rng = np.random.default_rng([seed, index])
-    rx, ry = _uniform_point(rng)
+    rx, ry = soccer.random_point(rng, AREA)
     phi = rng.uniform(-math.pi, math.pi)
     v0 = rng.uniform(0.0, START_SPEED_MAX)
     dx, dy = soccer.dribbler_point(rx, ry, phi)
     while True:     # a ball drawn inside the robot's body is drawn again
-        bx, by = _uniform_point(rng, near=(dx, dy), dist=APPROACH_DIST)
+        bx, by = soccer.random_point(rng, AREA, near=(dx, dy), dist=APPROACH_DIST)
         if math.hypot(bx - rx, by - ry) >= BALL_CLEAR_OF_ROBOT:
             break
     phig = rng.uniform(-math.pi, math.pi)
     vtrag = rng.uniform(*soccer.DRIBBLE_ENTRY_SPEED)
     if action == "dribbleBall":
-        gx, gy = _uniform_point(rng, near=(bx, by), dist=DRIBBLE_DIST)
+        gx, gy = soccer.random_point(rng, AREA, near=(bx, by), dist=DRIBBLE_DIST)
         goal = Pose(gx, gy, rng.uniform(-math.pi, math.pi))
     else:
         goal = Pose(bx, by, phig)      # unused by an approach-only chain

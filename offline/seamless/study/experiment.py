@@ -43,7 +43,7 @@ from seamless.domain import scenario as scenario_mod
 from seamless.domain import soccer
 from seamless.domain.scenario import Pose, Profile, Scenario
 from seamless.learn import predict
-from seamless.learn.babble import DRIBBLE_DIST, X_HALF, Y_HALF
+from seamless.learn.babble import AREA, DRIBBLE_DIST, X_HALF, Y_HALF  # noqa: F401
 from seamless.paths import BUILD
 from seamless.run import episode as episode_mod
 from seamless.run.pool import Pool
@@ -75,30 +75,17 @@ RUN_DEADLINE = 3600.0            # [s] wall, for a whole experiment
 
 
 # ---- scenarios --------------------------------------------------------------------------
-def _point(rng, near=None, dist=None, clear=()):
-    """A point in the area; near/dist: at a distance in dist from near; clear: (point, d)
-    pairs it keeps at least d from."""
-    for _ in range(10000):
-        if near is None:
-            p = (rng.uniform(-X_HALF, X_HALF), rng.uniform(-Y_HALF, Y_HALF))
-        else:
-            r, a = rng.uniform(*dist), rng.uniform(-math.pi, math.pi)
-            p = (near[0] + r * math.cos(a), near[1] + r * math.sin(a))
-        if abs(p[0]) <= X_HALF and abs(p[1]) <= Y_HALF and \
-                all(math.hypot(p[0] - q[0], p[1] - q[1]) >= d for q, d in clear):
-            return p
-    raise RuntimeError("cannot place a point in the scenario area")
-
-
 def draw(seed, index, profile_name="clean", profile=None):
     """Scenario `index` of the experiment with `seed` (independent of every other one, and
     the same world for every profile). profile: a Profile instead of PROFILES[name]."""
     rng = np.random.default_rng([seed, index])
-    rx, ry = _point(rng)
+    rx, ry = soccer.random_point(rng, AREA)
     phi = rng.uniform(-math.pi, math.pi)
     d = soccer.dribbler_point(rx, ry, phi)
-    bx, by = _point(rng, near=d, dist=APPROACH_DIST, clear=[((rx, ry), CLEAR_OF_ROBOT)])
-    gx, gy = _point(rng, near=(bx, by), dist=DRIBBLE_DIST, clear=[((rx, ry), CLEAR_OF_ROBOT)])
+    bx, by = soccer.random_point(rng, AREA, near=d, dist=APPROACH_DIST,
+                                clear=[((rx, ry), CLEAR_OF_ROBOT)])
+    gx, gy = soccer.random_point(rng, AREA, near=(bx, by), dist=DRIBBLE_DIST,
+                                clear=[((rx, ry), CLEAR_OF_ROBOT)])
     gphi = rng.uniform(-math.pi, math.pi)
     return Scenario(name=f"experiment-{profile_name}-{seed}-{index:03d}", domain="soccer",
                     seed=int(rng.integers(0, 2**31)), robot=Pose(rx, ry, phi, 0.0),
