@@ -26,7 +26,7 @@ def run(session, scenario, mode="default", log_path=None):
     chain = soccer.chain(scenario, seq=0, epoch=0, mode=native.modes()[mode])
     trace = session.run(chain, reset_message(sr, scenario), max_ticks(scenario),
                         log_path=log_path)
-    return summarise(scenario, mode, chain, trace, log_path)
+    return summarise(scenario, mode, trace, log_path)
 
 
 def runtime_args(scenario):
@@ -45,12 +45,9 @@ def run_planned(session, scenario, mode, log_path=None):
     if trace.plan is None:
         raise RuntimeError(f"{scenario.source}: no plan arrived (the planner node's log: "
                            f"{session.log_dir / 'plan_node.stderr'})")
-    st = trace.plan_requests[0].state
-    b, inst = bindings.instantiate_message(trace.plan, (st.robot_x, st.robot_y,
-                                                        st.robot_phi, st.robot_v))
-    chain = bindings.chain_message(inst, trace.plan.seq, trace.plan.epoch, native.modes()[mode])
-    out = summarise(scenario, mode, chain, trace, log_path)
-    if scenario.plan.domain != "soccer":
+    out = summarise(scenario, mode, trace, log_path)
+    chain = trace.chain_report
+    if scenario.plan.domain != "soccer" and chain is not None:
         # No ball to deliver: the robot must end where the last action was to take it.
         last = chain.actions[chain.n_actions - 1]
         end_tick = trace.events[-1].end_tick if trace.events else None
@@ -62,6 +59,7 @@ def run_planned(session, scenario, mode, log_path=None):
         out.update(ball_goal_error=None, robot_goal_error=err,
                    success=bool(ok and not trace.timed_out and err is not None
                                 and err <= ROBOT_GOAL_TOLERANCE))
+    b = bindings.by_id(trace.plan.domain)
     names = {i: b.operators[s.op].name for i, s in enumerate(trace.plan.steps[:trace.plan.n_steps])}
     out["plan"] = {
         "domain": scenario.plan.domain, "problem": scenario.plan.problem,
@@ -93,25 +91,16 @@ def _refinement_json(rep, mode):
     }
 
 
-def free_ranges(chain):
-    """The range of each free id: the intersection of the ranges every action gives it,
-    as the runtime's chain validation computes it."""
-    out = {}
-    for a in chain.actions[:chain.n_actions]:
-        for i in range(a.n_params):
-            if a.is_free[i]:
-                lo, hi = out.get(a.param_id[i], (-math.inf, math.inf))
-                out[a.param_id[i]] = (max(lo, a.lo[i]), min(hi, a.hi[i]))
-    return out
-
-
-def _action_json(ev, chain_action, ranges, mode, rep=None):
+def _action_json(ev, chain_action, mode, rep=None):
+    """One action's JSON: its event, and from the runtime's chain report which parameters
+    were free and the range each had (intersected over its id by the runtime)."""
     names = soccer.PARAMS
     n = ev.n_params
     params = {names[i]: ev.param[i] for i in range(n)}
+    is_free = list(chain_action.is_free) if chain_action is not None else [False] * n
     free = [{"id": ev.param_id[i], "name": names[i],
-             "range": list(ranges[ev.param_id[i]]), "value": ev.param[i]}
-            for i in range(n) if chain_action.is_free[i]]
+             "range": [chain_action.lo[i], chain_action.hi[i]], "value": ev.param[i]}
+            for i in range(n) if is_free[i]]
     return {
         "name": ev.name,
         "index": ev.action_index,
@@ -148,10 +137,16 @@ def _predicted_total(actions):
     return None if not p or any(v is None for v in p) else sum(p)
 
 
-def summarise(scenario, mode, chain, trace, log_path=None):
+def summarise(scenario, mode, trace, log_path=None):
+    """The episode's JSON from what the runtime and the simulator reported: the chain report
+    (the chain as executed, its free ranges), the events, the refinement reports, the
+    states."""
     reports = {rep.action_index: rep for rep in trace.refinements}
-    ranges = free_ranges(chain)
-    actions = [_action_json(ev, chain.actions[ev.action_index], ranges, mode,
+    chain = trace.chain_report
+    if chain is None:
+        raise RuntimeError(f"{scenario.source}: the runtime's chain report "
+                           "(SR_CHAIN_REPORT) never arrived")
+    actions = [_action_json(ev, chain.actions[ev.action_index], mode,
                             reports.get(ev.action_index)) for ev in trace.events]
     # The world at the chain's last tick: the plant runs on (commanded to stand still) until
     # the pause arrives, a number of ticks that depends on the machine's load.

@@ -52,6 +52,8 @@ class EpisodeTrace:
     epoch: int
     events: list = field(default_factory=list)       # decoded srmsg.exec_event_t, in order
     refinements: list = field(default_factory=list)  # decoded srmsg.refine_report_t, in order
+    chain_report: object = None                      # srmsg.chain_report_t: the chain as the
+                                                     # runtime executes it (ranges intersected)
     raw_events: list = field(default_factory=list)   # ... and as received
     raw_states: list = field(default_factory=list)   # encoded srmsg.state_t of the epoch
     final_status: object = None                      # last srmsg.runtime_status_t of the chain
@@ -135,6 +137,7 @@ class Session:
         self._runtime_args = list(runtime_args) + (["--domain", "arm"] if domain == "arm"
                                                    else [])
         handlers = [("SR_EXEC", self._on_exec), ("SR_REFINE", self._on_refine),
+                    ("SR_CHAIN_REPORT", self._on_chain_report),
                     ("SR_RT_STATUS", self._on_rt_status), ("SR_SIM_STATUS", self._on_sim_status),
                     ("SR_PLAN", self._on_plan), ("SR_PLAN_REQUEST", self._on_plan_request)]
         for name, handler in handlers:
@@ -249,6 +252,14 @@ class Session:
             t.refinements.append(rep)
             self._record("SR_REFINE", data)
 
+    def _on_chain_report(self, channel, data):
+        rep = self.sr.chain_report_t.decode(data)
+        t = self._trace
+        if t is not None and t.chain_report is None and rep.epoch == t.epoch and \
+                (t.chain_seq is None or rep.chain_seq == t.chain_seq):
+            t.chain_report = rep
+            self._record("SR_CHAIN_REPORT", data)
+
     def _on_rt_status(self, channel, data):
         self._rt_status = self.sr.runtime_status_t.decode(data)
 
@@ -295,10 +306,11 @@ class Session:
         self._log = lcm.EventLog(str(log_path), "w", overwrite=True) if log_path else None
         t0 = time.monotonic()
         try:
-            # The chain first: the runtime holds it READY until the reset's first state.
+            # The chain first: the runtime holds it READY until the reset's first state. Its
+            # report goes out as it is accepted, before that status.
+            self._trace = trace
             self._send_until(lambda: self._rt_is(chain.seq, sr.runtime_status_t.STATE_READY),
                              "SR_CHAIN", chain, "the runtime to accept the chain")
-            self._trace = trace
             # The runtime leaves READY at the reset's first state.
             self._send_until(lambda: self._rt_left_ready(chain.seq), "SR_SIM_CTRL", reset,
                              lambda: "the simulator's first state after the reset (a reset "

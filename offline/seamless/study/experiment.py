@@ -117,7 +117,7 @@ def _episode(session, task):
     sc = scenario_mod.load(path)
     chain = soccer.chain(sc, seq=0, epoch=0, mode=native.modes()[mode], bind=bind)
     trace = session.run(chain, reset_message(session.sr, sc), max_ticks(sc))
-    result = episode_mod.summarise(sc, mode, chain, trace)
+    result = episode_mod.summarise(sc, mode, trace)
     return result, (_compact_states(trace) if want_states else None)
 
 
