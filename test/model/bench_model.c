@@ -3,7 +3,7 @@
  *   dot5      a plain 6-coefficient, 5-feature dot product (the leaf model alone)
  *   features  sr_features_compute alone, per model: the transform that model uses
  *   predict   sr_model_predict: registry lookup, features, clamp, tree walk, dot product
- *   plan_time sr_actions_plan_time, the controller's own estimate (not a model input: what
+ *   path_time sr_actions_path_time, the controller's own estimate (not a model input: what
  *             it would cost as one, docs/refinement.md "What the models miss")
  * Rows are random parameterisations over the field (seeded); each figure is the best of 7
  * rounds of 2^20 calls (2^14 for the estimate). Goal (issue 3): predict <= 50 ns. Models: the shipped ones,
@@ -90,7 +90,7 @@ static double bench_predict(const sr_model_registry_t *reg, int32_t type)
     return best;
 }
 
-static double bench_plan_time(int32_t type)
+static double bench_path_time(int32_t type)
 {
     const long calls = 1L << 14;
     double best = 1e30;
@@ -98,7 +98,7 @@ static double bench_plan_time(int32_t type)
         double acc = 0.0, t;
         const double t0 = now_ns();
         for (long i = 0; i < calls; ++i) {
-            if (sr_actions_plan_time(NULL, type, params[i & (ROWS - 1)], &t) != SR_OK)
+            if (sr_actions_path_time(NULL, type, params[i & (ROWS - 1)], &t) != SR_OK)
                 return -1.0;
             acc += t;
         }
@@ -150,10 +150,10 @@ int main(void)
                label, t, t / dot, t / feat, m->n_leaves);
         ok = ok && t <= 50.0;
         if (sr_actions_type_soccer(m->action_type)) {
-            const double e = bench_plan_time(m->action_type);
+            const double e = bench_path_time(m->action_type);
             if (e < 0.0)
                 return 1;
-            snprintf(label, sizeof label, "plan_time %s", m->action_name);
+            snprintf(label, sizeof label, "path_time %s", m->action_name);
             printf("  %-34s %8.1f ns  (%.1fx its prediction)\n", label, e, e / t);
         }
     }

@@ -53,7 +53,7 @@ static void test_planned(void **state)
         for (int i = 0; i < SR_FEATURES_P2P_N; ++i)
             assert_memory_equal(&f[i], &lead[i], sizeof(double));
         double t;
-        assert_int_equal(sr_actions_plan_time(NULL, SR_ACTIONS_GOTO_POSE + k, p, &t), SR_OK);
+        assert_int_equal(sr_actions_path_time(NULL, SR_ACTIONS_GOTO_POSE + k, p, &t), SR_OK);
         assert_memory_equal(&f[SR_FEATURES_PLANNED_T_PLAN], &t, sizeof(double));
         assert_int_equal(sr_features_compute(kinds[k], p, 7, f), SR_E_PARAM_COUNT);
         double q[8];

@@ -470,7 +470,7 @@ def spec_type(action):
 @pytest.mark.parametrize("action", ["goToPose", "approachBall", "dribbleBall"])
 def test_planned_is_lead_pose_and_the_controllers_estimate(action):
     """A planned transform: the lead_pose_50cm features bit for bit, then t_plan, the
-    controller's estimate of that action (sr_actions_plan_time); offered to training only on
+    controller's estimate of that action (sr_actions_path_time); offered to training only on
     request (features.with_planned)."""
     rows = random_rows(200)
     planned = features.PLANNED[action]
@@ -478,11 +478,11 @@ def test_planned_is_lead_pose_and_the_controllers_estimate(action):
     assert x.shape == (200, 6) and planned.features[-1] == "t_plan"
     assert same_bits(x[:, :5], features.transform(features.LEAD_POSE_50CM, rows))
     lib = features.library()
-    lib.sr_actions_plan_time.restype = ctypes.c_int
+    lib.sr_actions_path_time.restype = ctypes.c_int
     t = ctypes.c_double()
     for row, got in zip(rows[:20], x[:20, 5]):
         p = (ctypes.c_double * 8)(*row)
-        assert lib.sr_actions_plan_time(None, ctypes.c_int32(spec_type(action)), p,
+        assert lib.sr_actions_path_time(None, ctypes.c_int32(spec_type(action)), p,
                                         ctypes.byref(t)) == 0
         assert same_bits(got, t.value)
     assert np.all(x[:, 5] > 0)

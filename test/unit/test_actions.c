@@ -19,7 +19,7 @@
 #include "sr/actions.h"
 #include "sr/config.h"
 /* The planner's internals, for the Dubins reference lengths. */
-#include "../../runtime/src/actions/plan.h"
+#include "../../runtime/src/actions/path.h"
 
 #define PI 3.14159265358979323846
 #define DT 0.01
@@ -111,10 +111,10 @@ static double dubins_length(const plant_t *p, double off, double lead, const dou
     const sr_actions_pose_t b = {goal[0] - (off + lead) * cos(goal[2]),
                                  goal[1] - (off + lead) * sin(goal[2]), goal[2]};
     double best = INFINITY;
-    for (int i = 0; i < SR_PLAN_N_RADII; ++i)
-        for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
-            sr_plan_path_t path;
-            if (sr_plan_dubins(w, sr_plan_radius(&lim, i), a, b, &path))
+    for (int i = 0; i < SR_PATH_N_RADII; ++i)
+        for (int w = 0; w < SR_PATH_N_WORDS; ++w) {
+            sr_path_t path;
+            if (sr_path_dubins(w, sr_path_radius(&lim, i), a, b, &path))
                 best = fmin(best, path.length);
         }
     return best + lead;
@@ -557,12 +557,12 @@ static void test_dubins_words(void **state)
                                      rng_uniform(&s, -PI, PI)};
         const double r = rng_uniform(&s, 0.2, 1.6);
         int n = 0;
-        for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
-            sr_plan_path_t path;
-            if (!sr_plan_dubins(w, r, a, b, &path))
+        for (int w = 0; w < SR_PATH_N_WORDS; ++w) {
+            sr_path_t path;
+            if (!sr_path_dubins(w, r, a, b, &path))
                 continue;
             ++n;
-            const sr_actions_pose_t e = sr_plan_pose_at(&path, a, path.length);
+            const sr_actions_pose_t e = sr_path_pose_at(&path, a, path.length);
             if (hypot(e.x - b.x, e.y - b.y) > 1e-6 || fabs(wrap(e.phi - b.phi)) > 1e-6)
                 fail_msg("case %d word %d misses the target by %.3g m", i, w,
                          hypot(e.x - b.x, e.y - b.y));
@@ -604,29 +604,29 @@ static void test_start_errors(void **state)
     assert_int_equal(sr_actions_start_params(SR_ACTIONS_REACH, &s, start), SR_E_ACTION_TYPE);
 }
 
-/* The controller's estimate (sr_actions_plan_time): refused input, mirror symmetry, and
+/* The controller's estimate (sr_actions_path_time): refused input, mirror symmetry, and
  * close to the closed-loop time of goToPose from rest over random cases. */
-static void test_plan_time(void **state)
+static void test_path_time(void **state)
 {
     (void)state;
     double params[8] = {0, 0, 0, 0, 3, 0, 0, 0}, t = -1.0;
-    assert_int_equal(sr_actions_plan_time(&cfg, 1, NULL, &t), SR_E_ARG);
-    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, NULL), SR_E_ARG);
-    assert_int_equal(sr_actions_plan_time(&cfg, SR_ACTIONS_REACH, params, &t),
+    assert_int_equal(sr_actions_path_time(&cfg, 1, NULL, &t), SR_E_ARG);
+    assert_int_equal(sr_actions_path_time(&cfg, 1, params, NULL), SR_E_ARG);
+    assert_int_equal(sr_actions_path_time(&cfg, SR_ACTIONS_REACH, params, &t),
                      SR_E_ACTION_TYPE);
     params[6] = NAN;
-    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t), SR_E_NOT_FINITE);
+    assert_int_equal(sr_actions_path_time(&cfg, 1, params, &t), SR_E_NOT_FINITE);
     assert_true(t == -1.0);
     params[6] = 0.0;
     /* Straight ahead: farther takes longer; arriving turned around takes longer still. */
     double t3, t4, t_back;
-    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t3), SR_OK);
+    assert_int_equal(sr_actions_path_time(&cfg, 1, params, &t3), SR_OK);
     params[4] = 4.0;
-    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t4), SR_OK);
+    assert_int_equal(sr_actions_path_time(&cfg, 1, params, &t4), SR_OK);
     params[6] = PI;
-    assert_int_equal(sr_actions_plan_time(&cfg, 1, params, &t_back), SR_OK);
+    assert_int_equal(sr_actions_path_time(&cfg, 1, params, &t_back), SR_OK);
     assert_true(t3 > 0.0 && t4 > t3 && t_back > t4);
-    assert_int_equal(sr_actions_plan_time(NULL, 1, params, &t), SR_OK); /* the defaults */
+    assert_int_equal(sr_actions_path_time(NULL, 1, params, &t), SR_OK); /* the defaults */
     assert_true(t == t_back);
 
     const uint64_t seed = (uint64_t)env_long("SR_TEST_SEED", 20070410);
@@ -643,8 +643,8 @@ static void test_plan_time(void **state)
         /* Reflected about the x axis: the same path mirrored, the same time. */
         const double m[8] = {q[0], -q[1], -q[2], q[3], q[4], -q[5], -q[6], q[7]};
         double tq, tm;
-        assert_int_equal(sr_actions_plan_time(&cfg, type, q, &tq), SR_OK);
-        assert_int_equal(sr_actions_plan_time(&cfg, type, m, &tm), SR_OK);
+        assert_int_equal(sr_actions_path_time(&cfg, type, q, &tq), SR_OK);
+        assert_int_equal(sr_actions_path_time(&cfg, type, m, &tm), SR_OK);
         if (!(isfinite(tq) && tq > 0.0 && fabs(tq - tm) <= 1e-9 * tq))
             fail_msg("seed %llu case %ld: %.12g, mirrored %.12g", (unsigned long long)seed,
                      i, tq, tm);
@@ -655,7 +655,7 @@ static void test_plan_time(void **state)
         const double goal[4] = {q[4], q[5], q[6], q[7]};
         const double rest[8] = {q[0], q[1], q[2], 0.0, q[4], q[5], q[6], q[7]};
         double te;
-        assert_int_equal(sr_actions_plan_time(&cfg, type, rest, &te), SR_OK);
+        assert_int_equal(sr_actions_path_time(&cfg, type, rest, &te), SR_OK);
         const run_t r = run(&p, SR_ACTIONS_GOTO_POSE, goal, 20.0);
         assert_int_equal(r.status, SR_DONE);
         const double err = fabs(te - r.ticks * DT) / (r.ticks * DT);
@@ -678,7 +678,7 @@ static void test_plan_time(void **state)
             lim.settle_decel = cfg.approach.settle_decel;
         }
         const double off = type == SR_ACTIONS_GOTO_POSE ? 0.0 : SR_DRIBBLER_OFFSET;
-        const sr_plan_problem_t pb = {
+        const sr_path_problem_t pb = {
             .lim = &lim,
             .start = {q[0] - off * cos(q[2]), q[1] - off * sin(q[2]), q[2]},
             .target = {q[4] - (off + lim.lead) * cos(q[6]), q[5] - (off + lim.lead) * sin(q[6]),
@@ -687,12 +687,12 @@ static void test_plan_time(void **state)
             .v_goal = q[7],
         };
         double all = INFINITY, got;
-        for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
-            sr_plan_path_t path;
-            if (sr_plan_dubins(w, sr_plan_radius(&lim, 0), pb.start, pb.target, &path))
-                all = fmin(all, sr_plan_time(&pb, &path));
+        for (int w = 0; w < SR_PATH_N_WORDS; ++w) {
+            sr_path_t path;
+            if (sr_path_dubins(w, sr_path_radius(&lim, 0), pb.start, pb.target, &path))
+                all = fmin(all, sr_path_time(&pb, &path));
         }
-        assert_int_equal(sr_actions_plan_time(&cfg, type, q, &got), SR_OK);
+        assert_int_equal(sr_actions_path_time(&cfg, type, q, &got), SR_OK);
         if (memcmp(&got, &all, sizeof got) != 0)
             fail_msg("seed %llu row %ld: %.17g, all six words %.17g", (unsigned long long)seed,
                      i, got, all);
@@ -702,7 +702,7 @@ static void test_plan_time(void **state)
      * with the tightest radius only and ignores the final approach's corridor). */
     const long n_goto = (n + 2) / 3;
     const double mean = sum / (double)n_goto;
-    printf("plan_time against goToPose: mean relative error %.3f, worst %.3f, %ld of %ld "
+    printf("path_time against goToPose: mean relative error %.3f, worst %.3f, %ld of %ld "
            "beyond 30 %%\n", mean, worst, far, n_goto);
     assert_true(mean < 0.2 && far * 10 <= n_goto);
 }
@@ -728,7 +728,7 @@ int main(void)
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_dubins_words),
         cmocka_unit_test(test_start_errors),
-        cmocka_unit_test(test_plan_time),
+        cmocka_unit_test(test_path_time),
     };
     return cmocka_run_group_tests_name("actions", tests, setup, NULL);
 }

@@ -127,7 +127,7 @@ sr_status sr_actions_start(sr_actions_t *a, const sr_config_t *cfg, int32_t type
  * default configuration.
  * SR_E_ACTION_TYPE for a type that is not soccer, SR_E_NOT_FINITE for a NaN or infinite
  * parameter, SR_E_ARG for a null params or seconds. */
-sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
+sr_status sr_actions_path_time(const sr_config_t *cfg, int32_t type,
                                const double params[SR_ACTIONS_N_PARAMS], double *seconds);
 
 /* One control period. SR_DONE: the post-condition holds in *s and *cmd is untouched;

@@ -88,12 +88,12 @@ extern "C" {
 #define SR_CAPTURE_RADIUS 0.05      /* ball centre this close to the dribbler point: held [m] */
 
 /* ---- path planner and pose tracker (see docs/runtime.md) ----------------------------- */
-#define SR_PLAN_N_RADII 4           /* turning radii tried per tick, geometric r_min..r_max */
-#define SR_PLAN_N_WORDS 6           /* Dubins words LSL RSR LSR RSL RLR LRL */
-#define SR_PLAN_MAX_SAMPLES 256     /* collision samples per candidate path (bounds the time) */
-#define SR_PLAN_SAMPLE_STEP 0.04    /* ... spaced at most this far apart [m] */
-#define SR_PLAN_BRAKE_MARGIN 0.8    /* profiles brake at this fraction of decel (room for lag) */
-#define SR_PLAN_RAMP_HEADING 0.5    /* arcs: omega^2 / alpha <= this (ramping costs little) [rad] */
+#define SR_PATH_N_RADII 4           /* turning radii tried per tick, geometric r_min..r_max */
+#define SR_PATH_N_WORDS 6           /* Dubins words LSL RSR LSR RSL RLR LRL */
+#define SR_PATH_MAX_SAMPLES 256     /* collision samples per candidate path (bounds the time) */
+#define SR_PATH_SAMPLE_STEP 0.04    /* ... spaced at most this far apart [m] */
+#define SR_PATH_BRAKE_MARGIN 0.8    /* profiles brake at this fraction of decel (room for lag) */
+#define SR_PATH_RAMP_HEADING 0.5    /* arcs: omega^2 / alpha <= this (ramping costs little) [rad] */
 #define SR_POSE_R_MIN 0.2           /* tightest planned arc (v <= 0.45 m/s on it) [m] */
 #define SR_POSE_R_MAX 1.6           /* widest planned arc (v <= 1.79 m/s on it) [m] */
 #define SR_POSE_LEAD 0.50           /* goToPose: straight run into the goal pose [m] */
@@ -118,8 +118,8 @@ extern "C" {
 #define SR_APPROACH_SETTLE 0.30   /* the last metres into the ball brake at the settle rate [m] */
 #define SR_APPROACH_SETTLE_DECEL 0.5 /* ... this gently, so the pocket is not braking hard [m/s^2] */
 
-_Static_assert(SR_PLAN_N_RADII >= 1 && SR_PLAN_N_RADII <= 8, "radii tried per tick");
-_Static_assert(SR_PLAN_MAX_SAMPLES >= 16, "collision samples per path");
+_Static_assert(SR_PATH_N_RADII >= 1 && SR_PATH_N_RADII <= 8, "radii tried per tick");
+_Static_assert(SR_PATH_MAX_SAMPLES >= 16, "collision samples per path");
 
 typedef struct {
     double v_max, omega_max, accel_max, decel_max, alpha_max, lat_accel_max, track;

@@ -30,7 +30,7 @@
  * Training chooses each action's transform by cross-validation (docs/models.md).
  *
  * Planned transforms (same parameters): the LEAD_POSE_50CM features and one more,
- *   5  t_plan    the controller's own estimate of the action's time, sr_actions_plan_time
+ *   5  t_plan    the controller's own estimate of the action's time, sr_actions_path_time
  *                (sr/actions.h) with the default configuration [s]
  * One kind per soccer action, as the estimate plans with that action's limits and lead:
  *   PLANNED_GOTO_POSE, PLANNED_APPROACH_BALL, PLANNED_DRIBBLE_BALL

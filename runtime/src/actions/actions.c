@@ -1,7 +1,7 @@
 /* actions: goToPose, approachBall and dribbleBall on top of the path planner.
  *
  * All three re-plan every step (docs/runtime.md) between two phases:
- *   PLAN   the fastest forward path (plan.c: Dubins words, a few turning radii, ranked by a
+ *   PLAN   the fastest forward path (path.c: Dubins words, a few turning radii, ranked by a
  *          speed profile; for approachBall clear of the ball) from the robot centre to the
  *          pre-pose, the lead distance behind the goal along phig; follow its first metres.
  *   FINAL  the reference point is in the corridor behind the goal, nearly aligned: track
@@ -18,7 +18,7 @@
 #include "sr/reach.h"
 
 #include "control.h"
-#include "plan.h"
+#include "path.h"
 
 bool sr_actions_type_soccer(int32_t type)
 {
@@ -252,7 +252,7 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
         return;
     }
 
-    const sr_plan_problem_t pb = {
+    const sr_path_problem_t pb = {
         .lim = &lim,
         .start = p,
         .target = centre_for(g[0], g[1], g[2], off + lim.lead),
@@ -264,11 +264,11 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
         .margin = cfg->approach.margin,
     };
     /* The path followed so far, if the robot is still on it. */
-    sr_plan_path_t path, tail, best;
+    sr_path_t path, tail, best;
     double e = 0.0, th = 0.0;
     bool keep = false;
     if (a->plan_word >= 0) {
-        path = (sr_plan_path_t){.start = {a->path_start[0], a->path_start[1], a->path_start[2]},
+        path = (sr_path_t){.start = {a->path_start[0], a->path_start[1], a->path_start[2]},
                                 .word = a->plan_word, .radius = a->plan_radius};
         path.length = 0.0;
         for (int i = 0; i < 3; ++i) {
@@ -277,7 +277,7 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
             path.length += path.len[i];
         }
         double s_now;
-        sr_plan_project(&path, p, a->path_s, 0.05, 0.05 + 5.0 * fabs(a->last.v) * cfg->dt,
+        sr_path_project(&path, p, a->path_s, 0.05, 0.05 + 5.0 * fabs(a->last.v) * cfg->dt,
                         &s_now, &e, &th);
         keep = fabs(e) <= cfg->pose.replan_dist && fabs(th) <= cfg->pose.replan_phi;
         /* Level with the goal or past it without having reached it (it missed the funnel
@@ -289,13 +289,13 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
             keep = false;
         if (keep) {
             a->path_s = s_now;
-            sr_plan_tail(&path, s_now, &tail);
+            sr_path_tail(&path, s_now, &tail);
         }
     }
     /* A new path from here, adopted if the old one is lost or this one is clearly faster
      * (hysteresis: near-equal candidates do not alternate). */
-    if (sr_plan_choose(&pb, &best)) {
-        const double t_keep = keep ? sr_plan_time(&pb, &tail) : HUGE_VAL;
+    if (sr_path_choose(&pb, &best)) {
+        const double t_keep = keep ? sr_path_time(&pb, &tail) : HUGE_VAL;
         if (!keep
             || best.time < t_keep - cfg->pose.hyst_time - cfg->pose.hyst_frac * t_keep) {
             keep = true;
@@ -322,13 +322,13 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
         return;
     }
     double v_ref, kappa;
-    sr_plan_reference(&pb, &tail, e, th, cfg->pose.track_dist, cfg->pose.v_min, &v_ref, &kappa);
+    sr_path_reference(&pb, &tail, e, th, cfg->pose.track_dist, cfg->pose.v_min, &v_ref, &kappa);
     sr_actions_output(cfg, &lim, v_ref, kappa, false, 0.0, &a->last, cmd);
 }
 
 /* ---- the controller's estimate --------------------------------------------------------- */
 
-/* A lower bound of sr_plan_time for a path of length len: no faster than accelerating from
+/* A lower bound of sr_path_time for a path of length len: no faster than accelerating from
  * v0 (at most v_max) at lim->accel up to v_max and holding it, whatever the path's caps, its
  * braking and its lead (each only adds time). */
 static double least_time(const sr_actions_limits_t *lim, double v0, double len)
@@ -341,7 +341,7 @@ static double least_time(const sr_actions_limits_t *lim, double v0, double len)
     return (v_top - u) / lim->accel + (len - ramp) / v_top;
 }
 
-sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
+sr_status sr_actions_path_time(const sr_config_t *cfg, int32_t type,
                                const double params[SR_ACTIONS_N_PARAMS], double *seconds)
 {
     if (params == NULL || seconds == NULL)
@@ -359,7 +359,7 @@ sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
     sr_actions_limits_t lim;
     plan_limits(cfg, type, &lim);
     const double phi = params[SR_ACTIONS_P_PHI];
-    const sr_plan_problem_t pb = {
+    const sr_path_problem_t pb = {
         .lim = &lim,
         .start = centre_for(params[SR_ACTIONS_P_X], params[SR_ACTIONS_P_Y], phi, off),
         .target = centre_for(params[SR_ACTIONS_P_XG], params[SR_ACTIONS_P_YG],
@@ -370,16 +370,16 @@ sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
     /* The six words, shortest first; one whose length alone takes as long as the best time
      * so far (least_time) cannot beat it, nor can any longer one: the same minimum as
      * timing all six (a margin of 1e-9 keeps rounding out of that). */
-    const double r = sr_plan_radius(&lim, 0);
-    sr_plan_frame_t frame;
-    sr_plan_frame(pb.start, pb.target, &frame);
-    sr_plan_path_t paths[SR_PLAN_N_WORDS];
+    const double r = sr_path_radius(&lim, 0);
+    sr_path_frame_t frame;
+    sr_path_frame(pb.start, pb.target, &frame);
+    sr_path_t paths[SR_PATH_N_WORDS];
     int n = 0;
-    for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
-        if (!sr_plan_dubins_in(&frame, w, r, pb.start, &paths[n]))
+    for (int w = 0; w < SR_PATH_N_WORDS; ++w) {
+        if (!sr_path_dubins_in(&frame, w, r, pb.start, &paths[n]))
             continue;
         for (int j = n++; j > 0 && paths[j - 1].length > paths[j].length; --j) {
-            const sr_plan_path_t t = paths[j];
+            const sr_path_t t = paths[j];
             paths[j] = paths[j - 1];
             paths[j - 1] = t;
         }
@@ -387,7 +387,7 @@ sr_status sr_actions_plan_time(const sr_config_t *cfg, int32_t type,
     double best = INFINITY;
     for (int j = 0; j < n && least_time(&lim, pb.v0, paths[j].length) < best * (1.0 + 1e-9);
          ++j)
-        best = fmin(best, sr_plan_time(&pb, &paths[j]));
+        best = fmin(best, sr_path_time(&pb, &paths[j]));
     /* LSL and RSR exist between any two poses (their p2 is a squared distance); only if
      * rounding refused all six would there be no estimate, then 0. */
     *seconds = isfinite(best) ? best : 0.0;

@@ -60,7 +60,7 @@ void sr_actions_limits(const sr_config_t *cfg, bool holding, sr_actions_limits_t
     lim->lookahead_min = cfg->pose.lookahead_min;
     lim->settle = 0.0;
     lim->settle_decel = lim->decel;
-    lim->brake = SR_PLAN_BRAKE_MARGIN * lim->decel;
+    lim->brake = SR_PATH_BRAKE_MARGIN * lim->decel;
     lim->seating = false;
     lim->seat_omega = lim->omega_max;
     lim->seat_decel = lim->decel;

@@ -254,7 +254,7 @@ static inline sr_status sr_tf_compute(int32_t kind, const double *params, int32_
     sr_tf_pose_to_pose(qx - params[0], qy - params[1], params[2], params[6], params[3],
                        params[7], out);
     if (kind >= SR_FEATURES_PLANNED_GOTO_POSE) /* the planned kinds: the estimate too */
-        return sr_actions_plan_time(NULL, kind - SR_FEATURES_PLANNED_GOTO_POSE
+        return sr_actions_path_time(NULL, kind - SR_FEATURES_PLANNED_GOTO_POSE
                                               + SR_ACTIONS_GOTO_POSE,
                                     params, &out[SR_FEATURES_PLANNED_T_PLAN]);
     return SR_OK;

@@ -8,20 +8,20 @@
  *
  * Time. The robot's top speed on an arc of radius R is capped (yaw rate, lateral
  * acceleration, dribbling trade-off), so a tighter radius is shorter but slower. Each tick
- * tries the six words for SR_PLAN_N_RADII radii and ranks them by the time of a trapezoidal
+ * tries the six words for SR_PATH_N_RADII radii and ranks them by the time of a trapezoidal
  * speed profile (acceleration and deceleration limits, the cap of each segment, the present
  * speed at the start and the goal speed at the end of the lead).
  *
  * Collision (approachBall). The body rectangle is sampled along each candidate, fastest
  * first, until one keeps the margin off the ball; segments far from the ball are skipped
  * without sampling. */
-#include "plan.h"
+#include "path.h"
 
 #include <math.h>
 
 #define SR_PI 3.14159265358979323846
 #define SR_TWO_PI (2.0 * SR_PI)
-#define N_CAND (SR_PLAN_N_RADII * SR_PLAN_N_WORDS)
+#define N_CAND (SR_PATH_N_RADII * SR_PATH_N_WORDS)
 #define N_SEG 4 /* three Dubins segments and the lead */
 
 static double mod2pi(double x)
@@ -32,15 +32,15 @@ static double mod2pi(double x)
     return w;
 }
 
-double sr_plan_radius(const sr_actions_limits_t *lim, int i)
+double sr_path_radius(const sr_actions_limits_t *lim, int i)
 {
-    if (SR_PLAN_N_RADII == 1 || lim->r_max <= lim->r_min)
+    if (SR_PATH_N_RADII == 1 || lim->r_max <= lim->r_min)
         return lim->r_min;
-    const double f = (double)i / (double)(SR_PLAN_N_RADII - 1);
+    const double f = (double)i / (double)(SR_PATH_N_RADII - 1);
     return lim->r_min * pow(lim->r_max / lim->r_min, f);
 }
 
-void sr_plan_frame(sr_actions_pose_t a, sr_actions_pose_t b, sr_plan_frame_t *f)
+void sr_path_frame(sr_actions_pose_t a, sr_actions_pose_t b, sr_path_frame_t *f)
 {
     const double dx = b.x - a.x, dy = b.y - a.y;
     const double theta = atan2(dy, dx);
@@ -56,13 +56,13 @@ void sr_plan_frame(sr_actions_pose_t a, sr_actions_pose_t b, sr_plan_frame_t *f)
 
 /* Normalised segment lengths (t, p, q) of a word at d = dist / r; false if it does not
  * exist. */
-static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3])
+static bool word_lengths(int w, double d, const sr_path_frame_t *f, double out[3])
 {
     const double a = f->a, b = f->b;
     const double sa = f->sa, sb = f->sb, ca = f->ca, cb = f->cb, cab = f->cab;
     double p2, th, tmp;
     switch (w) {
-    case SR_PLAN_LSL:
+    case SR_PATH_LSL:
         p2 = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb);
         if (p2 < 0.0)
             return false;
@@ -71,7 +71,7 @@ static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3
         out[1] = sqrt(p2);
         out[2] = mod2pi(b - th);
         return true;
-    case SR_PLAN_RSR:
+    case SR_PATH_RSR:
         p2 = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sb - sa);
         if (p2 < 0.0)
             return false;
@@ -80,7 +80,7 @@ static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3
         out[1] = sqrt(p2);
         out[2] = mod2pi(th - b);
         return true;
-    case SR_PLAN_LSR:
+    case SR_PATH_LSR:
         p2 = -2.0 + d * d + 2.0 * cab + 2.0 * d * (sa + sb);
         if (p2 < 0.0)
             return false;
@@ -89,7 +89,7 @@ static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3
         out[0] = mod2pi(th - a);
         out[2] = mod2pi(th - b);
         return true;
-    case SR_PLAN_RSL:
+    case SR_PATH_RSL:
         p2 = -2.0 + d * d + 2.0 * cab - 2.0 * d * (sa + sb);
         if (p2 < 0.0)
             return false;
@@ -98,7 +98,7 @@ static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3
         out[0] = mod2pi(a - th);
         out[2] = mod2pi(b - th);
         return true;
-    case SR_PLAN_RLR:
+    case SR_PATH_RLR:
         tmp = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb)) / 8.0;
         if (fabs(tmp) > 1.0)
             return false;
@@ -106,7 +106,7 @@ static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3
         out[0] = mod2pi(a - atan2(ca - cb, d - sa + sb) + 0.5 * out[1]);
         out[2] = mod2pi(a - b - out[0] + out[1]);
         return true;
-    case SR_PLAN_LRL:
+    case SR_PATH_LRL:
         tmp = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sb - sa)) / 8.0;
         if (fabs(tmp) > 1.0)
             return false;
@@ -120,24 +120,24 @@ static bool word_lengths(int w, double d, const sr_plan_frame_t *f, double out[3
 }
 
 /* Turn direction of each segment: +1 left, -1 right, 0 straight. */
-static const int word_dirs[SR_PLAN_N_WORDS][3] = {
+static const int word_dirs[SR_PATH_N_WORDS][3] = {
     {1, 0, 1}, {-1, 0, -1}, {1, 0, -1}, {-1, 0, 1}, {-1, 1, -1}, {1, -1, 1},
 };
 
-bool sr_plan_dubins(int word, double r, sr_actions_pose_t a, sr_actions_pose_t b,
-                    sr_plan_path_t *out)
+bool sr_path_dubins(int word, double r, sr_actions_pose_t a, sr_actions_pose_t b,
+                    sr_path_t *out)
 {
-    if (word < 0 || word >= SR_PLAN_N_WORDS || !(r > 0.0))
+    if (word < 0 || word >= SR_PATH_N_WORDS || !(r > 0.0))
         return false;
-    sr_plan_frame_t f;
-    sr_plan_frame(a, b, &f);
-    return sr_plan_dubins_in(&f, word, r, a, out);
+    sr_path_frame_t f;
+    sr_path_frame(a, b, &f);
+    return sr_path_dubins_in(&f, word, r, a, out);
 }
 
-bool sr_plan_dubins_in(const sr_plan_frame_t *f, int word, double r, sr_actions_pose_t a,
-                       sr_plan_path_t *out)
+bool sr_path_dubins_in(const sr_path_frame_t *f, int word, double r, sr_actions_pose_t a,
+                       sr_path_t *out)
 {
-    if (word < 0 || word >= SR_PLAN_N_WORDS || !(r > 0.0))
+    if (word < 0 || word >= SR_PATH_N_WORDS || !(r > 0.0))
         return false;
     double n[3];
     if (!word_lengths(word, f->dist / r, f, n))
@@ -175,7 +175,7 @@ static sr_actions_pose_t advance(sr_actions_pose_t p, double kappa, double l)
     return p;
 }
 
-sr_actions_pose_t sr_plan_pose_at(const sr_plan_path_t *path, sr_actions_pose_t start, double s)
+sr_actions_pose_t sr_path_pose_at(const sr_path_t *path, sr_actions_pose_t start, double s)
 {
     sr_actions_pose_t p = start;
     s = fmax(s, 0.0);
@@ -207,14 +207,14 @@ static double lead_end_speed(const sr_actions_limits_t *lim, double v_goal)
     return sqrt(v_goal * v_goal + 2.0 * lim->settle_decel * fmin(lim->settle, lim->lead));
 }
 
-static void segments(const sr_plan_problem_t *pb, const sr_plan_path_t *path, double L[N_SEG],
+static void segments(const sr_path_problem_t *pb, const sr_path_t *path, double L[N_SEG],
                      double c[N_SEG])
 {
     const sr_actions_limits_t *lim = pb->lim;
     /* On an arc the yaw rate is also kept low enough that ramping it in and out at the
-     * yaw acceleration limit takes little heading (omega^2 / alpha <= SR_PLAN_RAMP_HEADING):
+     * yaw acceleration limit takes little heading (omega^2 / alpha <= SR_PATH_RAMP_HEADING):
      * the robot then stays close to the planned arc. */
-    const double w_arc = sqrt(SR_PLAN_RAMP_HEADING * lim->alpha);
+    const double w_arc = sqrt(SR_PATH_RAMP_HEADING * lim->alpha);
     for (int i = 0; i < 3; ++i) {
         L[i] = path->len[i];
         c[i] = sr_actions_speed_cap(lim, path->kappa[i]);
@@ -229,7 +229,7 @@ static void segments(const sr_plan_problem_t *pb, const sr_plan_path_t *path, do
  * yaw rate needs to ramp through each curvature jump of the path at the speed the robot will
  * have there (no more than now, no more than the cap after the jump), so the averaged
  * curvature never asks for more than the yaw acceleration. */
-static double window_length(const sr_actions_limits_t *lim, const sr_plan_path_t *path,
+static double window_length(const sr_actions_limits_t *lim, const sr_path_t *path,
                             const double c[N_SEG], double v)
 {
     double w = fmax(lim->lookahead_min, v * lim->lookahead);
@@ -246,7 +246,7 @@ static double window_length(const sr_actions_limits_t *lim, const sr_plan_path_t
     return w;
 }
 
-double sr_plan_time(const sr_plan_problem_t *pb, const sr_plan_path_t *path)
+double sr_path_time(const sr_path_problem_t *pb, const sr_path_t *path)
 {
     const sr_actions_limits_t *lim = pb->lim;
     double L[N_SEG], c[N_SEG], B[N_SEG + 1], F[N_SEG + 1];
@@ -277,13 +277,13 @@ double sr_plan_time(const sr_plan_problem_t *pb, const sr_plan_path_t *path)
 }
 
 /* Least gap between the body and the ball along the path, sampled. */
-static double path_gap(const sr_plan_problem_t *pb, const sr_plan_path_t *path)
+static double path_gap(const sr_path_problem_t *pb, const sr_path_t *path)
 {
     /* Beyond this distance of the robot centre the ball cannot touch the body. */
     const double reach = 0.5 * sqrt(SR_ROBOT_LENGTH * SR_ROBOT_LENGTH
                                     + SR_ROBOT_WIDTH * SR_ROBOT_WIDTH)
-                         + SR_BALL_RADIUS + pb->margin + SR_PLAN_SAMPLE_STEP;
-    double step = fmax(SR_PLAN_SAMPLE_STEP, path->length / (double)SR_PLAN_MAX_SAMPLES);
+                         + SR_BALL_RADIUS + pb->margin + SR_PATH_SAMPLE_STEP;
+    double step = fmax(SR_PATH_SAMPLE_STEP, path->length / (double)SR_PATH_MAX_SAMPLES);
     double gap = INFINITY;
     sr_actions_pose_t p = path->start;
     for (int i = 0; i < 3; ++i) {
@@ -301,7 +301,7 @@ static double path_gap(const sr_plan_problem_t *pb, const sr_plan_path_t *path)
         }
         if (far <= reach && l > 0.0) {
             const int n = (int)ceil(l / step);
-            const int m = n < SR_PLAN_MAX_SAMPLES ? n : SR_PLAN_MAX_SAMPLES;
+            const int m = n < SR_PATH_MAX_SAMPLES ? n : SR_PATH_MAX_SAMPLES;
             for (int j = 1; j <= m; ++j) {
                 const sr_actions_pose_t q = advance(p, k, l * (double)j / (double)m);
                 gap = fmin(gap, sr_actions_ball_gap(q, pb->ball_x, pb->ball_y));
@@ -312,21 +312,21 @@ static double path_gap(const sr_plan_problem_t *pb, const sr_plan_path_t *path)
     return gap;
 }
 
-bool sr_plan_choose(const sr_plan_problem_t *pb, sr_plan_path_t *out)
+bool sr_path_choose(const sr_path_problem_t *pb, sr_path_t *out)
 {
-    sr_plan_path_t cand[N_CAND];
+    sr_path_t cand[N_CAND];
     int order[N_CAND];
     int n = 0;
-    sr_plan_frame_t f;
-    sr_plan_frame(pb->start, pb->target, &f);
-    for (int i = 0; i < SR_PLAN_N_RADII; ++i) {
-        const double r = sr_plan_radius(pb->lim, i);
-        for (int w = 0; w < SR_PLAN_N_WORDS; ++w) {
-            sr_plan_path_t *c = &cand[n];
-            if (!sr_plan_dubins_in(&f, w, r, pb->start, c))
+    sr_path_frame_t f;
+    sr_path_frame(pb->start, pb->target, &f);
+    for (int i = 0; i < SR_PATH_N_RADII; ++i) {
+        const double r = sr_path_radius(pb->lim, i);
+        for (int w = 0; w < SR_PATH_N_WORDS; ++w) {
+            sr_path_t *c = &cand[n];
+            if (!sr_path_dubins_in(&f, w, r, pb->start, c))
                 continue;
             c->radius = i;
-            c->time = sr_plan_time(pb, c);
+            c->time = sr_path_time(pb, c);
             /* Insertion by time (stable: equal times keep the order of generation). */
             int j = n;
             while (j > 0 && cand[order[j - 1]].time > c->time) {
@@ -348,7 +348,7 @@ bool sr_plan_choose(const sr_plan_problem_t *pb, sr_plan_path_t *out)
     }
     int best = -1, widest = -1;
     for (int j = 0; j < n; ++j) {
-        sr_plan_path_t *c = &cand[order[j]];
+        sr_path_t *c = &cand[order[j]];
         if (pb->ball) {
             c->min_gap = path_gap(pb, c);
             if (widest < 0 || c->min_gap > cand[widest].min_gap)
@@ -367,11 +367,11 @@ bool sr_plan_choose(const sr_plan_problem_t *pb, sr_plan_path_t *out)
     return true;
 }
 
-void sr_plan_tail(const sr_plan_path_t *path, double s, sr_plan_path_t *out)
+void sr_path_tail(const sr_path_t *path, double s, sr_path_t *out)
 {
     *out = *path;
     s = fmax(s, 0.0);
-    out->start = sr_plan_pose_at(path, path->start, s);
+    out->start = sr_path_pose_at(path, path->start, s);
     out->length = 0.0;
     for (int i = 0; i < 3; ++i) {
         const double l = fmin(s, path->len[i]);
@@ -387,7 +387,7 @@ void sr_plan_tail(const sr_plan_path_t *path, double s, sr_plan_path_t *out)
     }
 }
 
-void sr_plan_project(const sr_plan_path_t *path, sr_actions_pose_t p, double s_prev,
+void sr_path_project(const sr_path_t *path, sr_actions_pose_t p, double s_prev,
                      double back, double ahead, double *s, double *e, double *th)
 {
     const double lo = s_prev - back, hi = s_prev + ahead;
@@ -395,7 +395,7 @@ void sr_plan_project(const sr_plan_path_t *path, sr_actions_pose_t p, double s_p
     sr_actions_pose_t q = path->start;
     *s = fmax(s_prev, 0.0);
     *e = 0.0;
-    *th = sr_actions_wrap(p.phi - sr_plan_pose_at(path, path->start, *s).phi);
+    *th = sr_actions_wrap(p.phi - sr_path_pose_at(path, path->start, *s).phi);
     for (int i = 0; i < 4; ++i) {
         /* Segment 3 is the straight extension beyond the end. */
         const double l = i < 3 ? path->len[i] : HUGE_VAL;
@@ -439,7 +439,7 @@ void sr_plan_project(const sr_plan_path_t *path, sr_actions_pose_t p, double s_p
     }
 }
 
-void sr_plan_reference(const sr_plan_problem_t *pb, const sr_plan_path_t *tail, double e,
+void sr_path_reference(const sr_path_problem_t *pb, const sr_path_t *tail, double e,
                        double th, double track_dist, double v_min, double *v_ref,
                        double *kappa)
 {
