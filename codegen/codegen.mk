@@ -32,7 +32,7 @@ MODEL_PY_SRCS := $(wildcard offline/seamless/modeltree.py offline/seamless/codeg
                    offline/seamless/features.py)
 MODEL_TESTS   := features model generated
 MODEL_TEST_BINS := $(foreach t,$(MODEL_TESTS),$(MODEL_BUILD)/test/test_$(t))
-MODEL_INC     := -Iruntime/include
+MODEL_INC     := -Iruntime/include -Iruntime/internal
 MODEL_BENCH   := $(BUILD)/bin/bench_model
 
 .PHONY: model-lib test-models test-models-python bench-models

@@ -22,7 +22,10 @@ RT_SHARED     := $(RT_BUILD)/libsr_runtime.so
 RT_BIN        := $(BUILD)/bin/sr_runtime
 RT_BRIDGE_OBJ := $(RT_BUILD)/obj/bridge/bridge.o
 RT_MAIN_OBJ   := $(RT_BUILD)/obj/bridge/main.o
-RT_INC        := -Iruntime/include -Iruntime/models
+# Headers more than one module (or a test) needs, outside the public runtime/include: an
+# application compiles against runtime/include alone and cannot reach them.
+RT_INTERNAL   := runtime/internal
+RT_INC        := -Iruntime/include -I$(RT_INTERNAL) -Iruntime/models -Iruntime/bindings
 # The generated LCM headers are not ours: -isystem keeps our warnings off them.
 RT_LCM_INC    := -isystem $(LCM_C_DIR) $(LCM_CFLAGS)
 
@@ -98,8 +101,8 @@ RT_SAN_BINS   := $(foreach t,$(RT_SAN_TESTS),$(RT_BUILD)/san/test_$(t))
 RT_SAN_FLAGS  := $(CFLAGS_BASE) -O1 -fsanitize=address,undefined -fno-sanitize-recover=all \
                  -fno-omit-frame-pointer $(RT_INC) -I$(RT_TEST_DIR)
 RT_SAN_SRCS   := $(RT_CORE_SRCS) $(RT_MODEL_SRCS) $(RT_BINDING_SRCS)
-RT_SAN_HDRS   := $(wildcard runtime/include/sr/*.h runtime/src/*/*.h runtime/models/*.h \
-                   runtime/bindings/*.h $(RT_TEST_DIR)/*.h)
+RT_SAN_HDRS   := $(wildcard runtime/include/sr/*.h $(RT_INTERNAL)/sr_internal/*.h runtime/src/*/*.h \
+                   runtime/models/*.h runtime/bindings/*.h $(RT_TEST_DIR)/*.h)
 
 # Any other test: its source, the test plant and the core.
 $(RT_BUILD)/san/test_%: $(RT_TEST_DIR)/test_%.c $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) $(RT_SAN_HDRS)

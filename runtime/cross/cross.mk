@@ -16,7 +16,7 @@ CROSS_BUILD   := $(BUILD)/cross
 CROSS_ARCH    := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 CROSS_CFLAGS  := $(CSTD) -Os $(WARN) -Wconversion -Wmissing-prototypes $(CROSS_ARCH) \
                  -ffunction-sections -fdata-sections -fstack-usage -Iruntime/include \
-                 -Iruntime/models
+                 -Iruntime/internal -Iruntime/models
 CROSS_SRCS    := $(sort $(foreach m,$(RT_MODULES),$(wildcard runtime/src/$(m)/*.c))) \
                  $(RT_MODEL_SRCS) $(RT_BINDING_SRCS)
 CROSS_OBJS    := $(patsubst %.c,$(CROSS_BUILD)/obj/%.o,$(CROSS_SRCS))

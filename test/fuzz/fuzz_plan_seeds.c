@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../../runtime/src/bridge/lcm_msgs.h"
+#include "sr_internal/lcm_msgs.h"
 #include "sr/plan.h"
 
 static uint8_t buf[1 << 14];

@@ -34,7 +34,7 @@ def ref_wrap(a):
     return r
 
 
-# ---- The transform's own sin, cos and atan2 (runtime/src/features/transform.h) ---------
+# ---- The transform's own sin, cos and atan2 (runtime/internal/sr_internal/transform.h) -
 # The tables and polynomial coefficients are derived here from exact arithmetic (Decimal,
 # Fraction); a test checks that the C literals are these doubles, and another that the
 # functions are within a few ulp of the exact values.
@@ -387,7 +387,7 @@ def test_action_names():
 
 
 # The transforms are in transform.h, their tables in features.c.
-FEATURES_SRC = ["runtime/src/features/transform.h", "runtime/src/features/features.c"]
+FEATURES_SRC = ["runtime/internal/sr_internal/transform.h", "runtime/src/features/features.c"]
 
 
 def _c_source():

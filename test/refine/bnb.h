@@ -42,7 +42,7 @@
 #include "sr/model.h"
 #include "sr/refine.h"
 /* The transform's own lead of each pose kind (private to the runtime). */
-#include "../../runtime/src/features/transform.h"
+#include "sr_internal/transform.h"
 
 #define BNB_PI 0x1.921fb54442d18p+1
 #define BNB_TWO_PI 0x1.921fb54442d18p+2

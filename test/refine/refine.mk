@@ -11,7 +11,7 @@
 
 REFINE_BUILD  := $(BUILD)/refine
 REFINE_CORE   := $(or $(RT_CORE_LIB),$(BUILD)/runtime/libsr_core.a)
-REFINE_INC    := -Iruntime/include -Iruntime/models -Itest/refine -Itest/model -Itest/unit
+REFINE_INC    := -Iruntime/include -Iruntime/internal -Iruntime/models -Itest/refine -Itest/model -Itest/unit
 REFINE_TEST   := $(REFINE_BUILD)/test_refine
 REFINE_BENCH  := $(BUILD)/bin/bench_refine
 REFINE_SAN    := $(REFINE_BUILD)/san/test_refine
@@ -19,8 +19,8 @@ REFINE_SAN    := $(REFINE_BUILD)/san/test_refine
 REFINE_CORE_SRCS := $(sort $(foreach m,$(or $(RT_MODULES),status config clock log chain \
                         actions exec features model refine),$(wildcard runtime/src/$(m)/*.c)) \
                         $(wildcard runtime/models/*.c) $(wildcard runtime/bindings/*.c))
-REFINE_CORE_HDRS := $(wildcard runtime/include/sr/*.h runtime/src/*/*.h runtime/models/*.h \
-                        runtime/bindings/*.h)
+REFINE_CORE_HDRS := $(wildcard runtime/include/sr/*.h runtime/internal/sr_internal/*.h \
+                        runtime/src/*/*.h runtime/models/*.h runtime/bindings/*.h)
 # Every allocation of the test program's own objects and of the core goes through a
 # counting wrapper (test_refine.c); the refiner must make none.
 REFINE_WRAP   := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free

@@ -19,7 +19,7 @@
 #include "sr/actions.h"
 #include "sr/config.h"
 /* The planner's internals, for the Dubins reference lengths. */
-#include "../../runtime/src/actions/path.h"
+#include "sr_internal/path.h"
 
 #define PI 3.14159265358979323846
 #define DT 0.01

@@ -13,8 +13,8 @@
 
 #include <cmocka.h>
 
-#include "../../runtime/bindings/sr_bindings.h"
-#include "../../runtime/src/bridge/lcm_msgs.h"
+#include "sr_bindings.h"
+#include "sr_internal/lcm_msgs.h"
 #include "arm_plant.h"
 #include "plant.h"
 #include "sr/bridge.h"

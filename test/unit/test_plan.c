@@ -16,7 +16,7 @@
 
 #include <cmocka.h>
 
-#include "../../runtime/bindings/sr_bindings.h"
+#include "sr_bindings.h"
 #include "sr/plan.h"
 
 #define PI 3.14159265358979323846

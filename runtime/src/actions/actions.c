@@ -17,8 +17,8 @@
 
 #include "sr/reach.h"
 
-#include "control.h"
-#include "path.h"
+#include "sr_internal/control.h"
+#include "sr_internal/path.h"
 
 bool sr_actions_type_soccer(int32_t type)
 {

@@ -9,7 +9,7 @@
  * Output. The reference speed and curvature are rate-limited against the previous command
  * (acceleration, deceleration, yaw acceleration), so consecutive actions join smoothly, and
  * scaled so the outer wheel stays below its top rim speed. */
-#include "control.h"
+#include "sr_internal/control.h"
 
 #include <math.h>
 

@@ -15,7 +15,7 @@
  * Collision (approachBall). The body rectangle is sampled along each candidate, fastest
  * first, until one keeps the margin off the ball; segments far from the ball are skipped
  * without sampling. */
-#include "path.h"
+#include "sr_internal/path.h"
 
 #include <math.h>
 

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "../exec/shared.h"
+#include "sr_internal/exec_shared.h"
 
 _Static_assert(SR_REACH_N_START == SR_ACTIONS_N_START, "start parameters 0..3");
 

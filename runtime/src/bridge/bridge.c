@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lcm_msgs.h"
+#include "sr_internal/lcm_msgs.h"
 
 /* The core's capacities and codes must match the wire types. */
 #define SR_ARRAY_LEN(a) (sizeof(a) / sizeof((a)[0]))

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "shared.h"
+#include "sr_internal/exec_shared.h"
 
 sr_status sr_exec_init(sr_exec_t *exec, const sr_config_t *cfg, const sr_clock_t *clock,
                        sr_exec_event_fn on_event, void *event_ctx, const sr_log_t *log)

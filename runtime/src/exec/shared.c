@@ -1,5 +1,5 @@
-/* shared: what both executors do alike (shared.h). */
-#include "shared.h"
+/* shared: what both executors do alike (sr_internal/exec_shared.h). */
+#include "sr_internal/exec_shared.h"
 
 #include <stddef.h>
 

@@ -2,7 +2,7 @@
  * transform.h (where the transforms are, documented). */
 #include "sr/features.h"
 
-#include "transform.h"
+#include "sr_internal/transform.h"
 
 const double sr_features_wrap_step_[4] = {0.0, SR_FEATURES_TWO_PI_, -SR_FEATURES_TWO_PI_, 0.0};
 const double sr_features_wrap_low_[4] = {-SR_FEATURES_PI_, -SR_FEATURES_PI_, 0.0, 0.0};

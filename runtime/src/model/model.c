@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "../features/transform.h"
+#include "sr_internal/transform.h"
 
 static int all_finite(const double *v, int32_t n)
 {

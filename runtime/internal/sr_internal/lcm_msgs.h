@@ -1,5 +1,6 @@
-/* The generated LCM message headers the bridge uses. The LCM package is `srmsg`, so the
- * generated C types (srmsg_chain_t, ...) never clash with the core's (sr_chain_t, ...). */
+/* sr_internal/lcm_msgs.h (the bridge, test_bridge, the fuzzer's seeds): the generated LCM
+ * message headers the bridge uses. The LCM package is `srmsg`, so the generated C types
+ * (srmsg_chain_t, ...) never clash with the core's (sr_chain_t, ...). */
 #ifndef SR_BRIDGE_LCM_MSGS_H
 #define SR_BRIDGE_LCM_MSGS_H
 

@@ -1,4 +1,4 @@
-/* transform.h (private to the runtime): the feature transforms of sr/features.h as static
+/* sr_internal/transform.h (private to the runtime): the feature transforms of sr/features.h as static
  * inline functions, shared by features.c (the public entry points) and the model evaluator
  * (model.c), which inlines them into every prediction (through a call a prediction took
  * 51 ns, inlined 47: test/model/bench_model.c).

@@ -1,4 +1,4 @@
-/* Internal to the actions module: the shortest-forward-path planner (Dubins words with a
+/* sr_internal/path.h (the actions module, and test_actions): the shortest-forward-path planner (Dubins words with a
  * few turning radii, a speed profile to rank them by time, a collision check against the
  * ball) and the command that follows the chosen path. Re-run every control period from the
  * measured pose; every loop has a compile-time bound. */
@@ -7,7 +7,7 @@
 
 #include <stdbool.h>
 
-#include "control.h"
+#include "sr_internal/control.h"
 
 enum { SR_PATH_LSL = 0, SR_PATH_RSR, SR_PATH_LSR, SR_PATH_RSL, SR_PATH_RLR, SR_PATH_LRL };
 

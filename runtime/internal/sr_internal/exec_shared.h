@@ -1,4 +1,4 @@
-/* shared.h (private to the runtime): the parts of the executors that do not depend on the
+/* sr_internal/exec_shared.h (private to the runtime): the parts of the executors that do not depend on the
  * controllers, used by both sr_exec (exec.c, the soccer actions) and sr_arm_exec
  * (arm_exec/arm_exec.c, the arm's reach): the checks of a chain to load, the refinement and
  * the values as an action starts, the predicted duration, how a stepped action stands (the

@@ -1,5 +1,6 @@
-/* Internal to the actions module: the limits, the speed caps, the final-approach law
- * and the geometry the controllers share. Not part of the public API. */
+/* sr_internal/control.h (the actions module, and test_actions through path.h): the limits,
+ * the speed caps, the final-approach law and the geometry the controllers share. Not part
+ * of the public API. */
 #ifndef SR_ACTIONS_CONTROL_H
 #define SR_ACTIONS_CONTROL_H
 
