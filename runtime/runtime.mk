@@ -11,7 +11,8 @@ RT_MODULES    := status config clock log chain actions exec features model refin
 # The generated action models (runtime/models/, `make models`) are part of the core.
 RT_MODEL_SRCS := $(sort $(wildcard runtime/models/*.c))
 # So are the generated binding tables of the plan module (runtime/bindings/, `seamless
-# bindings`): sr_plan_n_domains / sr_plan_domain and one table per domain.
+# bindings`): one table per domain and their list sr_bindings_all, data the application
+# hands to sr_plan_registry_init (the core never calls into generated code).
 RT_BINDING_SRCS := $(sort $(wildcard runtime/bindings/*.c))
 RT_CORE_SRCS  := $(sort $(foreach m,$(RT_MODULES),$(wildcard runtime/src/$(m)/*.c)))
 RT_CORE_OBJS  := $(patsubst runtime/src/%.c,$(RT_BUILD)/obj/%.o,$(RT_CORE_SRCS)) \
@@ -85,13 +86,6 @@ $(RT_BUILD)/test/test_bridge: $(RT_BUILD)/test/test_bridge.o $(RT_PLANT_OBJ) $(R
 	$(CC) -o $@ $< $(RT_PLANT_OBJ) $(RT_BRIDGE_OBJ) $(RT_CORE_LIB) $(LCM_LIB) $(LCM_LIBS) \
 	    $(CMOCKA_LIBS) -lm
 
-# test_plan adds test-only domains to the compiled ones: the core's calls of
-# sr_plan_n_domains / sr_plan_domain go to the test's wrappers, which ask the real ones
-# (__real_*) first.
-RT_PLAN_WRAP  := -Wl,--wrap=sr_plan_n_domains,--wrap=sr_plan_domain
-$(RT_BUILD)/test/test_plan: $(RT_BUILD)/test/test_plan.o $(RT_PLANT_OBJ) $(RT_CORE_LIB)
-	$(CC) -o $@ $< $(RT_PLANT_OBJ) $(RT_CORE_LIB) $(RT_PLAN_WRAP) $(CMOCKA_LIBS) -lm
-
 -include $(wildcard $(RT_BUILD)/test/*.d)
 
 # The plan, arm executor and bridge tests built whole with ASan + UBSan (the core from its
@@ -108,12 +102,6 @@ RT_SAN_HDRS   := $(wildcard runtime/include/sr/*.h $(RT_INTERNAL)/sr_internal/*.
 $(RT_BUILD)/san/test_%: $(RT_TEST_DIR)/test_%.c $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) $(RT_SAN_HDRS)
 	@mkdir -p $(@D)
 	$(CC) $(RT_SAN_FLAGS) -o $@ $< $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) $(CMOCKA_LIBS) -lm
-
-$(RT_BUILD)/san/test_plan: $(RT_TEST_DIR)/test_plan.c $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) \
-                           $(RT_SAN_HDRS)
-	@mkdir -p $(@D)
-	$(CC) $(RT_SAN_FLAGS) -o $@ $< $(RT_TEST_DIR)/plant.c $(RT_SAN_SRCS) $(RT_PLAN_WRAP) \
-	    $(CMOCKA_LIBS) -lm
 
 $(RT_BUILD)/san/test_bridge: $(RT_TEST_DIR)/test_bridge.c $(RT_TEST_DIR)/plant.c \
                              runtime/src/bridge/bridge.c $(RT_SAN_SRCS) $(RT_SAN_HDRS) $(LCM_LIB)

@@ -12,18 +12,9 @@
 #error "plan ABI mismatch: regenerate with seamless bindings (make bindings) (sr_bindings.c was generated for plan ABI 1)"
 #endif
 
-static const sr_plan_domain_t *const all[SR_BINDINGS_COUNT] = {
+const sr_plan_domain_t *const sr_bindings_all[SR_BINDINGS_COUNT + 1] = {
     &sr_bindings_doors, /* id 2 */
     &sr_bindings_kitchen, /* id 3 */
     &sr_bindings_soccer, /* id 1 */
+    0,
 };
-
-int32_t sr_plan_n_domains(void)
-{
-    return SR_BINDINGS_COUNT;
-}
-
-const sr_plan_domain_t *sr_plan_domain(int32_t index)
-{
-    return index >= 0 && index < SR_BINDINGS_COUNT ? all[index] : 0;
-}

@@ -21,4 +21,7 @@ extern const sr_plan_domain_t sr_bindings_doors;
 extern const sr_plan_domain_t sr_bindings_kitchen;
 extern const sr_plan_domain_t sr_bindings_soccer;
 
+/* In the order of their domain name, then a NULL: for sr_plan_registry_init. */
+extern const sr_plan_domain_t *const sr_bindings_all[SR_BINDINGS_COUNT + 1];
+
 #endif /* SR_BINDINGS_H */

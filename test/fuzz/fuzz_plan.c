@@ -8,11 +8,14 @@
 #include <stdint.h>
 
 #include "sr/bridge.h"
+#include "sr_bindings.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static sr_plan_t plan;
 static sr_chain_t chain;
+static sr_plan_registry_t bindings;
+static bool have_bindings;
 
 static const sr_actions_state_t measured = {
     .x = 0.5, .y = -0.25, .phi = 0.3, .v = 0.4, .omega = 0.1, .ball_x = 2.0, .ball_y = 0.0,
@@ -26,10 +29,14 @@ static void check(int ok)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
+    if (!have_bindings) {
+        check(sr_plan_registry_init(&bindings, sr_bindings_all, SR_BINDINGS_COUNT) == SR_OK);
+        have_bindings = true;
+    }
     if (sr_bridge_decode_plan(data, size, &plan) != SR_OK)
         return 0;
     sr_plan_error_t err = {-9, -9};
-    const sr_status st = sr_plan_instantiate(&plan, &measured, &chain, &err);
+    const sr_status st = sr_plan_instantiate(&bindings, &plan, &measured, &chain, &err);
     /* Where it failed is always inside the plan, or "none". */
     check(err.step >= 0 && err.step <= SR_PLAN_MAX_STEPS);
     check(err.link >= -1 && err.link < SR_PLAN_MAX_LINKS);

@@ -5,8 +5,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "sr_internal/lcm_msgs.h"
 #include "sr/plan.h"
+#include "sr_bindings.h"
+#include "sr_internal/lcm_msgs.h"
 
 static uint8_t buf[1 << 14];
 static srmsg_plan_t m;
@@ -133,8 +134,14 @@ int main(int argc, char **argv)
         return 2;
     }
     const char *dir = argv[1];
-    const sr_plan_domain_t *s = sr_plan_find_domain(1), *d = sr_plan_find_domain(2),
-                           *k = sr_plan_find_domain(3);
+    sr_plan_registry_t tables;
+    if (sr_plan_registry_init(&tables, sr_bindings_all, SR_BINDINGS_COUNT) != SR_OK) {
+        fprintf(stderr, "fuzz_plan_seeds: the compiled tables do not validate\n");
+        return 1;
+    }
+    const sr_plan_domain_t *s = sr_plan_find_domain(&tables, 1),
+                           *d = sr_plan_find_domain(&tables, 2),
+                           *k = sr_plan_find_domain(&tables, 3);
     if (s == NULL || d == NULL || k == NULL || op_id(s, "dribbleBall") < 0 ||
         op_id(d, "goto") < 0 || op_id(k, "grip") < 0) {
         fprintf(stderr, "fuzz_plan_seeds: the soccer, doors and kitchen tables are needed\n");

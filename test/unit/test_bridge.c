@@ -172,6 +172,14 @@ static int sink_publish(void *ctx, const char *channel, const void *data, size_t
 
 static sr_bridge_t bridge;
 static sink_t sink;
+/* The compiled binding tables, as sr_runtime hands them to its bridge. */
+static sr_plan_registry_t bindings;
+
+static int setup_bindings(void **state)
+{
+    (void)state;
+    return sr_plan_registry_init(&bindings, sr_bindings_all, SR_BINDINGS_COUNT) == SR_OK ? 0 : -1;
+}
 
 static void send_state(const srmsg_state_t *m, int64_t wall)
 {
@@ -431,7 +439,7 @@ static void test_decode_plan(void **state)
     static sr_chain_t c;
     sr_plan_error_t err;
     const sr_actions_state_t s = {0};
-    assert_int_equal(sr_plan_instantiate(&out, &s, &c, &err), SR_OK);
+    assert_int_equal(sr_plan_instantiate(&bindings, &out, &s, &c, &err), SR_OK);
     /* Every truncation, a trailing byte, garbage, another type: SR_E_DECODE. */
     for (int len = 0; len < n; len += 13)
         assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)len, &out), SR_E_DECODE);
@@ -459,7 +467,7 @@ static void test_decode_plan(void **state)
     assert_int_equal(sr_bridge_decode_plan(pbuf, (size_t)n, &out), SR_OK);
     assert_true(out.n_steps == 1000 && out.n_symbols == -3 && out.n_links == 99 &&
                 out.steps[0].n_args == 77);
-    assert_int_equal(sr_plan_instantiate(&out, &s, &c, &err), SR_E_CAPACITY);
+    assert_int_equal(sr_plan_instantiate(&bindings, &out, &s, &c, &err), SR_E_CAPACITY);
 }
 
 /* The plant-fed state of tick k, epoch e. */
@@ -488,6 +496,8 @@ static void test_await_plan(void **state)
     memset(&sink, 0, sizeof sink);
     int64_t wall = 1000000;
     assert_int_equal(sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall), SR_OK);
+    assert_int_equal(sr_bridge_set_bindings(&bridge, &bindings), SR_OK);
+    assert_int_equal(sr_bridge_set_bindings(NULL, &bindings), SR_E_ARG);
     assert_int_equal(sr_bridge_set_await_plan(&bridge, true), SR_OK);
     assert_int_equal(sr_bridge_set_await_plan(NULL, true), SR_E_ARG);
     sr_bridge_poll(&bridge, wall);
@@ -528,13 +538,19 @@ static void test_await_plan(void **state)
     assert_int_equal(bridge.n_malformed, 2);
     assert_true(sink.n_request == 2 && bridge.state == SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
 
-    /* Rejected plans: IDLE, counted, last_status, a request at once naming plan and fault. */
+    /* Rejected plans: IDLE, counted, last_status, a request at once naming plan and fault.
+     * Without binding tables the bridge knows no domain. */
+    sr_bridge_set_bindings(&bridge, NULL);
+    assert_int_equal(send_plan(&good, wall), SR_E_PLAN_DOMAIN);
+    expect_request(5, 40, SR_E_PLAN_DOMAIN, 0, -1);
+    assert_int_equal(bridge.n_malformed, 3);
+    sr_bridge_set_bindings(&bridge, &bindings);
     sr_plan_t bad = a_plan(41, 5);
     bad.steps[0].op = 99;
     assert_int_equal(send_plan(&bad, wall), SR_E_PLAN_OPERATOR);
-    assert_int_equal(sink.n_request, 3);
+    assert_int_equal(sink.n_request, 4);
     expect_request(5, 41, SR_E_PLAN_OPERATOR, 1, -1);
-    assert_int_equal(bridge.n_malformed, 3);
+    assert_int_equal(bridge.n_malformed, 4);
     assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
     assert_int_equal(bridge.last_status, SR_E_PLAN_OPERATOR);
     bad = a_plan(42, 5);
@@ -546,16 +562,16 @@ static void test_await_plan(void **state)
     bad.mode = 9;
     assert_int_equal(send_plan(&bad, wall), SR_E_MODE);
     expect_request(5, 43, SR_E_MODE, 0, -1);
-    assert_int_equal(sink.n_request, 5);
+    assert_int_equal(sink.n_request, 6);
     /* Still stopped; the periodic request repeats the last fault. */
     send_state(&m, wall);
-    assert_true(sink.cmd.flags == SRMSG_CMD_T_FLAG_STOP && sink.n_request == 5);
+    assert_true(sink.cmd.flags == SRMSG_CMD_T_FLAG_STOP && sink.n_request == 6);
     sr_bridge_poll(&bridge, wall + SR_BRIDGE_PLAN_REQUEST_US);
-    assert_int_equal(sink.n_request, 6);
+    assert_int_equal(sink.n_request, 7);
     expect_request(5, 43, SR_E_MODE, 0, -1);
     wall += SR_BRIDGE_PLAN_REQUEST_US;
     sr_bridge_poll(&bridge, wall + 20000); /* the status with the counters */
-    assert_int_equal(sink.status.n_malformed, 5);
+    assert_int_equal(sink.status.n_malformed, 6);
     assert_int_equal(sink.status.last_status, SR_E_MODE);
     assert_int_equal(sink.n_moving, 0);
 
@@ -620,6 +636,7 @@ static void test_plan_before_its_state(void **state)
     memset(&sink, 0, sizeof sink);
     int64_t wall = 0;
     sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall);
+    sr_bridge_set_bindings(&bridge, &bindings);
     sr_bridge_set_await_plan(&bridge, true);
     /* A bad one is refused at once, before its state. */
     sr_plan_t bad = a_plan(60, 8);
@@ -665,6 +682,7 @@ static void test_failed_plan_chain_asks_again(void **state)
         memset(&sink, 0, sizeof sink);
         int64_t wall = 0;
         sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall);
+        sr_bridge_set_bindings(&bridge, &bindings);
         sr_bridge_set_await_plan(&bridge, await != 0);
         /* One dribbleBall with no ball anywhere near: SR_E_BALL_LOST after 0.5 s. */
         sr_plan_t p = a_plan(70, 2);
@@ -1001,5 +1019,5 @@ int main(void)
         cmocka_unit_test(test_arm_protocol),
         cmocka_unit_test(test_arm_stale),
     };
-    return cmocka_run_group_tests_name("bridge", tests, NULL, NULL);
+    return cmocka_run_group_tests_name("bridge", tests, setup_bindings, NULL);
 }

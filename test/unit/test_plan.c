@@ -4,9 +4,8 @@
  * (err step / link); relative ranges; a producer's range intersected over two outgoing
  * links; NaN and inf in symbols, ranges and the state; the capacities.
  *
- * The test adds test-only domains to the compiled ones: the core's calls of
- * sr_plan_n_domains / sr_plan_domain are wrapped at link time (-Wl,--wrap, runtime.mk), the
- * wrappers ask the real tables first. */
+ * The registry the plans go through is the test's own: the compiled tables
+ * (sr_bindings_all) and test-only domains after them, as any application builds one. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -104,22 +103,27 @@ static const sr_plan_domain_t *const test_domains[] = {&test_domain, &wide_domai
                                                        &broken_domain};
 #define N_TEST_DOMAINS ((int32_t)(sizeof test_domains / sizeof test_domains[0]))
 
-int32_t __real_sr_plan_n_domains(void);
-const sr_plan_domain_t *__real_sr_plan_domain(int32_t index);
-int32_t __wrap_sr_plan_n_domains(void);
-const sr_plan_domain_t *__wrap_sr_plan_domain(int32_t index);
+/* The compiled tables, then the test's (all but the broken one, which no registry takes). */
+static const sr_plan_domain_t *all_domains[SR_BINDINGS_COUNT + N_TEST_DOMAINS];
+static sr_plan_registry_t domains;
 
-int32_t __wrap_sr_plan_n_domains(void)
+static int setup_domains(void **state)
 {
-    return __real_sr_plan_n_domains() + N_TEST_DOMAINS;
+    (void)state;
+    int32_t n = 0;
+    for (int32_t i = 0; i < SR_BINDINGS_COUNT; ++i)
+        all_domains[n++] = sr_bindings_all[i];
+    for (int32_t i = 0; i < N_TEST_DOMAINS; ++i)
+        if (test_domains[i] != &broken_domain)
+            all_domains[n++] = test_domains[i];
+    return sr_plan_registry_init(&domains, all_domains, n) == SR_OK ? 0 : -1;
 }
 
-const sr_plan_domain_t *__wrap_sr_plan_domain(int32_t index)
+/* Through the test's registry. */
+static sr_status instantiate(const sr_plan_t *p, const sr_actions_state_t *s, sr_chain_t *c,
+                             sr_plan_error_t *err)
 {
-    const int32_t n = __real_sr_plan_n_domains();
-    if (index < n)
-        return __real_sr_plan_domain(index);
-    return index - n < N_TEST_DOMAINS ? test_domains[index - n] : NULL;
+    return sr_plan_instantiate(&domains, p, s, c, err);
 }
 
 /* ---- helpers ------------------------------------------------------------------------- */
@@ -157,7 +161,7 @@ static int32_t kind_id(const sr_plan_domain_t *d, const char *name)
 static void expect_fail(sr_status st, int32_t step, int32_t link)
 {
     sr_plan_error_t err = {-7, -7};
-    const sr_status got = sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err);
+    const sr_status got = instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err);
     if (got != st || err.step != step || err.link != link)
         fail_msg("expected %s at step %d link %d, got %s at step %d link %d",
                  sr_status_name(st), step, link, sr_status_name(got), err.step, err.link);
@@ -288,21 +292,29 @@ static void soccer_py_chain(sr_chain_t *c)
 static void test_tables_validate(void **state)
 {
     (void)state;
-    const int32_t n = __real_sr_plan_n_domains();
-    assert_int_equal(n, SR_BINDINGS_COUNT);
-    for (int32_t i = 0; i < n; ++i) {
-        const sr_plan_domain_t *d = __real_sr_plan_domain(i);
+    /* The generated list: SR_BINDINGS_COUNT tables by name, then a NULL. */
+    for (int32_t i = 0; i < SR_BINDINGS_COUNT; ++i) {
+        const sr_plan_domain_t *d = sr_bindings_all[i];
         assert_non_null(d);
         if (sr_plan_domain_validate(d) != SR_OK)
             fail_msg("table %s: %s", d->name, sr_status_str(sr_plan_domain_validate(d)));
-        assert_ptr_equal(sr_plan_find_domain(d->id), d); /* ids unique */
+        assert_ptr_equal(sr_plan_find_domain(&domains, d->id), d); /* ids unique */
+        if (i > 0)
+            assert_true(strcmp(sr_bindings_all[i - 1]->name, d->name) < 0);
     }
-    assert_null(__real_sr_plan_domain(n));
-    assert_null(__real_sr_plan_domain(-1));
-    assert_ptr_equal(sr_plan_find_domain(1), &sr_bindings_soccer);
-    assert_string_equal(sr_plan_find_domain(2)->name, "doors");
-    assert_string_equal(sr_plan_find_domain(3)->name, "kitchen");
-    assert_null(sr_plan_find_domain(77));
+    assert_null(sr_bindings_all[SR_BINDINGS_COUNT]);
+    sr_plan_registry_t shipped;
+    assert_int_equal(sr_plan_registry_init(&shipped, sr_bindings_all, SR_BINDINGS_COUNT), SR_OK);
+    assert_int_equal(shipped.n_domains, SR_BINDINGS_COUNT);
+    assert_ptr_equal(sr_plan_find_domain(&shipped, 1), &sr_bindings_soccer);
+    assert_null(sr_plan_find_domain(&shipped, TEST_DOMAIN));
+    assert_null(sr_plan_find_domain(NULL, 1));
+    assert_int_equal(domains.n_domains, SR_BINDINGS_COUNT + 2);
+    assert_ptr_equal(sr_plan_find_domain(&domains, TEST_DOMAIN), &test_domain);
+    assert_ptr_equal(sr_plan_find_domain(&domains, 1), &sr_bindings_soccer);
+    assert_string_equal(sr_plan_find_domain(&domains, 2)->name, "doors");
+    assert_string_equal(sr_plan_find_domain(&domains, 3)->name, "kitchen");
+    assert_null(sr_plan_find_domain(&domains, 77));
     assert_int_equal(sr_plan_domain_validate(&test_domain), SR_OK);
     assert_int_equal(sr_plan_domain_validate(&wide_domain), SR_OK);
     assert_int_equal(sr_plan_domain_validate(NULL), SR_E_ARG);
@@ -381,7 +393,7 @@ static void test_soccer_plan_is_the_soccer_py_chain(void **state)
         soccer_plan(&plan);
         plan.mode = (int8_t)mode;
         sr_plan_error_t err = {-7, -7};
-        assert_int_equal(sr_plan_instantiate(&plan, &s, &chain, &err), SR_OK);
+        assert_int_equal(instantiate(&plan, &s, &chain, &err), SR_OK);
         assert_true(err.step == 0 && err.link == -1);
         assert_true(chain.valid);
         soccer_py_chain(&ref);
@@ -415,18 +427,18 @@ static void test_soccer_plan_is_the_soccer_py_chain(void **state)
     soccer_plan(&plan);
     plan.links[0].n_ranges = 0;
     sr_plan_error_t err;
-    assert_int_equal(sr_plan_instantiate(&plan, &s, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &s, &chain, &err), SR_OK);
     assert_same_chain(&chain, &ref);
     /* The message may narrow it further. */
     plan.links[0].n_ranges = 1;
     plan.links[0].lo[0] = 0.1;
     plan.links[0].hi[0] = 0.2;
-    assert_int_equal(sr_plan_instantiate(&plan, &s, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &s, &chain, &err), SR_OK);
     assert_true(val(&chain, 0, 7)->lo == 0.1 && val(&chain, 0, 7)->hi == 0.2);
     /* Instantiation does not depend on what the chain held before (same bits twice). */
     static sr_chain_t again;
     memset(&again, 0xA5, sizeof again);
-    assert_int_equal(sr_plan_instantiate(&plan, &s, &again, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &s, &again, &err), SR_OK);
     assert_same_actions(&again, &chain);
 }
 
@@ -436,7 +448,7 @@ static void test_soccer_plan_is_the_soccer_py_chain(void **state)
 static void test_doors_corridor(void **state)
 {
     (void)state;
-    const sr_plan_domain_t *d = sr_plan_find_domain(2);
+    const sr_plan_domain_t *d = sr_plan_find_domain(&domains, 2);
     assert_non_null(d);
     const int32_t go = op_id(d, "goto"), at = rule_id(d, go, "(at ?from)");
     memset(&plan, 0, sizeof plan);
@@ -456,7 +468,7 @@ static void test_doors_corridor(void **state)
     plan.links[1] = (sr_plan_link_t){.producer = 2, .consumer = 3, .precondition = at};
     const sr_actions_state_t s = {.x = 0.1, .y = -0.1, .phi = 1.5, .v = 0.0};
     sr_plan_error_t err;
-    assert_int_equal(sr_plan_instantiate(&plan, &s, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &s, &chain, &err), SR_OK);
     assert_int_equal(chain.n_actions, 3);
     assert_int_equal(chain.n_free, 5); /* three headings, two speeds */
     for (int32_t k = 0; k < 3; ++k) {
@@ -478,7 +490,7 @@ static void test_doors_corridor(void **state)
     /* A door's heading near DBL_MAX (finite): the relative range is finite and the fill
      * stays inside it (the fuzzer's first find: the middle overflowed to inf). */
     plan.symbols[2].coord[2] = 1.3482698511467369e308;
-    assert_int_equal(sr_plan_instantiate(&plan, &s, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &s, &chain, &err), SR_OK);
     assert_int_equal(sr_chain_fill(&chain, SR_CHAIN_MODE_DEFAULT), SR_OK);
     double p[8];
     assert_int_equal(sr_chain_params(&chain, 1, p), SR_OK);
@@ -487,14 +499,14 @@ static void test_doors_corridor(void **state)
     /* A single step is the last one: its speed is bound to rest, its heading free. */
     plan.n_steps = 1;
     plan.n_links = 0;
-    assert_int_equal(sr_plan_instantiate(&plan, &s, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &s, &chain, &err), SR_OK);
     assert_int_equal(chain.n_free, 1);
 }
 
 static void test_kitchen_has_no_controller_for_grip(void **state)
 {
     (void)state;
-    const sr_plan_domain_t *d = sr_plan_find_domain(3);
+    const sr_plan_domain_t *d = sr_plan_find_domain(&domains, 3);
     assert_non_null(d);
     memset(&plan, 0, sizeof plan);
     plan.domain = d->id;
@@ -511,7 +523,7 @@ static void test_kitchen_has_no_controller_for_grip(void **state)
     expect_fail(SR_E_NO_CONTROLLER, 2, -1);
     plan.n_steps = 1; /* the goToPose alone is fine */
     sr_plan_error_t err;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
 }
 
 /* Every rejection of sr/plan.h, each on a copy of the good soccer plan, with where. */
@@ -545,7 +557,7 @@ static void test_rejections(void **state)
     /* A symbol of a wrong kind that no step names is no fault. */
     soccer_plan(&plan), plan.n_symbols = 4, plan.symbols[3].kind = 7;
     sr_plan_error_t err;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
 
     /* Links: order, precondition, ranges. */
     soccer_plan(&plan), plan.links[0].producer = 2, expect_fail(SR_E_PLAN_LINK, 0, 0);
@@ -561,7 +573,7 @@ static void test_rejections(void **state)
     /* From the initial state: fine without ranges, refused with. */
     soccer_plan(&plan), plan.n_links = 2,
         plan.links[1] = (sr_plan_link_t){.producer = 0, .consumer = 2, .precondition = at};
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     plan.links[1].n_ranges = 1;
     plan.links[1].param[0] = SR_ACTIONS_P_VTRAG;
     expect_fail(SR_E_PLAN_LINK, 0, 1);
@@ -590,13 +602,13 @@ static void test_rejections(void **state)
     plan.steps[2] = (sr_plan_step_t){dribble, 2, {1, 3}};
     plan.n_links = 2;
     plan.links[1] = (sr_plan_link_t){.producer = 2, .consumer = 3, .precondition = at};
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     plan.n_links = 3;
     plan.links[2] = (sr_plan_link_t){.producer = 1, .consumer = 3, .precondition = at};
     expect_fail(SR_E_PLAN_LINK, 3, 2);
     /* The same link twice shares the same ids: no fault. */
     plan.links[2] = plan.links[1];
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     (void)approach;
 }
 
@@ -621,18 +633,18 @@ static void test_not_finite(void **state)
             s = soccer_state();
             *fields[f] = bad[i];
             sr_plan_error_t err;
-            assert_int_equal(sr_plan_instantiate(&plan, &s, &chain, &err), SR_E_NOT_FINITE);
+            assert_int_equal(instantiate(&plan, &s, &chain, &err), SR_E_NOT_FINITE);
             assert_true(err.step == 0 && err.link == -1);
         }
     }
     /* A range outside the message's count is not read. */
     soccer_plan(&plan), plan.links[0].lo[1] = NAN;
     sr_plan_error_t err;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
-    assert_int_equal(sr_plan_instantiate(NULL, &(sr_actions_state_t){0}, &chain, &err), SR_E_ARG);
-    assert_int_equal(sr_plan_instantiate(&plan, NULL, &chain, &err), SR_E_ARG);
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, NULL, &err), SR_E_ARG);
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, NULL), SR_E_ARG);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(NULL, &(sr_actions_state_t){0}, &chain, &err), SR_E_ARG);
+    assert_int_equal(instantiate(&plan, NULL, &chain, &err), SR_E_ARG);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, NULL, &err), SR_E_ARG);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, NULL), SR_E_ARG);
 }
 
 /* The test domain's symbols: p0 .. p3 poses, t a table. */
@@ -662,7 +674,7 @@ static void test_relative_ranges(void **state)
     plan.n_links = 1;
     plan.links[0] = (sr_plan_link_t){.producer = 1, .consumer = 2, .precondition = PRE_NEAR};
     sr_plan_error_t err;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     const sr_chain_value_t *x = val(&chain, 0, 4), *y = val(&chain, 0, 5);
     assert_true(x->is_free && y->is_free);
     assert_true(x->lo == fmax(2.0 + -1.0, 2.3 + -0.2) && x->hi == fmin(2.0 + 1.0, 2.3 + 0.2));
@@ -673,7 +685,7 @@ static void test_relative_ranges(void **state)
     plan.links[0].param[0] = 4;
     plan.links[0].lo[0] = 2.2;
     plan.links[0].hi[0] = 2.4;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     assert_true(val(&chain, 0, 4)->lo == 2.2 && val(&chain, 0, 4)->hi == 2.4);
     /* The table 2 m off p1: the two relative ranges do not meet. */
     plan.links[0].n_ranges = 0;
@@ -686,7 +698,7 @@ static void test_relative_ranges(void **state)
     plan.n_links = 2;
     plan.links[0] = (sr_plan_link_t){.producer = 1, .consumer = 2, .precondition = PRE_NEAR};
     plan.links[1] = (sr_plan_link_t){.producer = 1, .consumer = 2, .precondition = PRE_FIXED};
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     plan.symbols[1].coord[2] = 0.2;
     expect_fail(SR_E_OUT_OF_RANGE, 1, 1);
     /* Wrong kind: a pose where the look wants a table. */
@@ -712,7 +724,7 @@ static void test_two_outgoing_links(void **state)
     plan.links[1] = (sr_plan_link_t){.producer = 2, .consumer = 3, .precondition = PRE_AT};
     plan.links[2] = (sr_plan_link_t){.producer = 1, .consumer = 3, .precondition = PRE_CLEAR};
     sr_plan_error_t err;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     const sr_chain_value_t *v1 = val(&chain, 0, 7);
     assert_true(v1->is_free && v1->lo == 0.2 && v1->hi == 0.5);
     assert_ptr_equal(val(&chain, 1, 3), v1); /* step 2's start speed: the same value */
@@ -726,14 +738,14 @@ static void test_two_outgoing_links(void **state)
     const sr_plan_link_t l0 = plan.links[0];
     plan.links[0] = plan.links[2];
     plan.links[2] = l0;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     assert_same_actions(&chain, &first);
     /* The message's range on the first link as well. */
     plan.links[2].n_ranges = 1;
     plan.links[2].param[0] = 7;
     plan.links[2].lo[0] = 0.3;
     plan.links[2].hi[0] = 0.9;
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     assert_true(val(&chain, 0, 7)->lo == 0.3 && val(&chain, 0, 7)->hi == 0.5);
     /* Disjoint: [0.6, 0.9] after [0.2, 0.5]: empty, at the link that emptied it. */
     plan.links[2].lo[0] = 0.6;
@@ -746,7 +758,7 @@ static void test_capacities(void **state)
     sr_plan_error_t err;
     /* Full arrays, through the doors: 16 doors, 8 gotos, 32 links (7 from step to step,
      * the rest from the initial state). */
-    const sr_plan_domain_t *d = sr_plan_find_domain(2);
+    const sr_plan_domain_t *d = sr_plan_find_domain(&domains, 2);
     const int32_t go = op_id(d, "goto"), at = rule_id(d, go, "(at ?from)");
     memset(&plan, 0, sizeof plan);
     plan.domain = d->id;
@@ -765,7 +777,7 @@ static void test_capacities(void **state)
                                                .param = {7}, .lo = {0.0}, .hi = {0.8}}
                             : (sr_plan_link_t){.producer = 0, .consumer = 1 + l % 8,
                                                .precondition = at};
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     assert_int_equal(chain.n_actions, SR_PLAN_MAX_STEPS);
     /* 8 headings and 7 speeds (the last at rest): the refiner's 16 with one to spare. */
     assert_int_equal(chain.n_free, 2 * SR_PLAN_MAX_STEPS - 1);
@@ -776,7 +788,7 @@ static void test_capacities(void **state)
         plan.links[0].lo[j] = 0.1 * j;
         plan.links[0].hi[j] = 0.8;
     }
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     assert_true(val(&chain, 0, 7)->lo == 0.1 * 3);
     /* One too many free values for the refiner: the chain's own validation says so. */
     memset(&plan, 0, sizeof plan);
@@ -789,7 +801,7 @@ static void test_capacities(void **state)
         plan.steps[k] = (sr_plan_step_t){0, 1, {0}};
     plan.links[0] = (sr_plan_link_t){.producer = 1, .consumer = 2, .precondition = 0};
     plan.links[1] = (sr_plan_link_t){.producer = 2, .consumer = 3, .precondition = 0};
-    assert_int_equal(sr_plan_instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
+    assert_int_equal(instantiate(&plan, &(sr_actions_state_t){0}, &chain, &err), SR_OK);
     assert_int_equal(chain.n_free, 16); /* 6 + 5 + 5 */
     plan.n_steps = 4;
     plan.n_links = 3;
@@ -798,16 +810,39 @@ static void test_capacities(void **state)
     expect_fail(SR_E_CAPACITY, 0, -1);
 }
 
-/* A table that fails its validation refuses every plan with SR_E_CONFIG: the runtime's
- * fault, not the planner's. */
-static void test_table_fault_is_config(void **state)
+/* The registry validates its tables once: a table that fails, or two with one id, and it
+ * stays empty (every plan then names an unknown domain); bad arguments. */
+static void test_registry_refuses_bad_tables(void **state)
 {
     (void)state;
     assert_int_equal(sr_plan_domain_validate(&broken_domain), SR_E_CONFIG);
-    test_plan_base(1);
-    plan.domain = BROKEN_DOMAIN;
-    plan.steps[0] = (sr_plan_step_t){0, 2, {0, 1}};
-    expect_fail(SR_E_CONFIG, 0, -1);
+    sr_plan_registry_t r;
+    const sr_plan_domain_t *with_broken[] = {&sr_bindings_soccer, &broken_domain};
+    assert_int_equal(sr_plan_registry_init(&r, with_broken, 2), SR_E_CONFIG);
+    assert_int_equal(r.n_domains, 0);
+    assert_null(sr_plan_find_domain(&r, 1));
+    soccer_plan(&plan);
+    sr_plan_error_t err = {-7, -7};
+    assert_int_equal(sr_plan_instantiate(&r, &plan, &(sr_actions_state_t){0}, &chain, &err),
+                     SR_E_PLAN_DOMAIN);
+    assert_true(err.step == 0 && err.link == -1);
+    dom = sr_bindings_soccer;
+    dom.abi = SR_PLAN_ABI + 1;
+    const sr_plan_domain_t *other_abi[] = {&dom};
+    assert_int_equal(sr_plan_registry_init(&r, other_abi, 1), SR_E_PLAN_DOMAIN);
+    const sr_plan_domain_t *with_null[] = {&sr_bindings_soccer, NULL};
+    assert_int_equal(sr_plan_registry_init(&r, with_null, 2), SR_E_CONFIG);
+    dom = sr_bindings_doors;
+    dom.id = sr_bindings_soccer.id;
+    const sr_plan_domain_t *one_id[] = {&sr_bindings_soccer, &dom};
+    assert_int_equal(sr_plan_registry_init(&r, one_id, 2), SR_E_CONFIG);
+    assert_int_equal(r.n_domains, 0);
+    assert_int_equal(sr_plan_registry_init(NULL, sr_bindings_all, 1), SR_E_ARG);
+    assert_int_equal(sr_plan_registry_init(&r, NULL, 1), SR_E_ARG);
+    assert_int_equal(sr_plan_registry_init(&r, sr_bindings_all, -1), SR_E_ARG);
+    assert_int_equal(sr_plan_registry_init(&r, NULL, 0), SR_OK); /* empty: knows no domain */
+    assert_int_equal(sr_plan_instantiate(NULL, &plan, &(sr_actions_state_t){0}, &chain, &err),
+                     SR_E_ARG);
 }
 
 int main(void)
@@ -823,7 +858,7 @@ int main(void)
         cmocka_unit_test(test_relative_ranges),
         cmocka_unit_test(test_two_outgoing_links),
         cmocka_unit_test(test_capacities),
-        cmocka_unit_test(test_table_fault_is_config),
+        cmocka_unit_test(test_registry_refuses_bad_tables),
     };
-    return cmocka_run_group_tests_name("plan", tests, NULL, NULL);
+    return cmocka_run_group_tests_name("plan", tests, setup_domains, NULL);
 }

@@ -91,6 +91,7 @@ typedef struct {
     bool await_plan;               /* stop-answer states and ask while no chain is there */
     bool chain_from_plan;          /* the loaded chain (chain_seq) was made from a plan */
     bool plan_pending;             /* `pending` waits for the first state of its epoch */
+    const sr_plan_registry_t *bindings; /* the tables plans are instantiated through */
     sr_plan_t rx_plan;             /* the plan being handled */
     sr_plan_t pending;
     sr_plan_error_t plan_err;      /* where the last rejected plan failed */
@@ -128,6 +129,11 @@ sr_status sr_bridge_init_domain(sr_bridge_t *bridge, int32_t domain, const char 
  * (sr_exec_set_models, sr_arm_exec_set_models). */
 sr_status sr_bridge_set_models(sr_bridge_t *bridge, const sr_model_registry_t *models,
                                const sr_refine_opts_t *opts, const sr_clock_t *wall);
+
+/* The binding tables plans are instantiated through (sr_plan_registry_init), caller-owned;
+ * they must outlive the bridge. NULL, as after init: none, every plan is rejected with
+ * SR_E_PLAN_DOMAIN. */
+sr_status sr_bridge_set_bindings(sr_bridge_t *bridge, const sr_plan_registry_t *bindings);
 
 /* Await-plan mode (off after init; soccer only, SR_E_CONFIG on an arm bridge): while there is no chain for a state's epoch (IDLE,
  * FAILED, a rejected plan) every state is answered with a zero command flagged FLAG_STOP,

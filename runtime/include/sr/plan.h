@@ -7,10 +7,13 @@
  * which end-state parameters of the producer it constrains, to which range, and which of
  * them the consumer's start shares. A producer's free range is the intersection over all
  * its outgoing links. The tables are generated from offline/domains/<d>/bindings.json
- * into runtime/bindings/ (seamless bindings), like the action models.
+ * into runtime/bindings/ (seamless bindings), like the action models, and handed to the
+ * core as data: the caller fills an sr_plan_registry_t from the generated list, as it fills
+ * the model registry from sr_models_all; the core never calls into generated code.
  *
- * Lifecycle: fill an sr_plan_t (the bridge decodes plan_t into one) -> sr_plan_instantiate
- * (validates everything, builds and validates the chain) -> sr_chain_fill. */
+ * Lifecycle: sr_plan_registry_init once (validates every table) -> per plan: fill an
+ * sr_plan_t (the bridge decodes plan_t into one) -> sr_plan_instantiate (validates the
+ * plan, builds and validates the chain) -> sr_chain_fill. */
 #ifndef SR_PLAN_H
 #define SR_PLAN_H
 
@@ -131,19 +134,33 @@ typedef struct {
     int32_t step, link;
 } sr_plan_error_t;
 
-/* The generated binding tables compiled into this runtime (runtime/bindings/). */
-int32_t sr_plan_n_domains(void);
-const sr_plan_domain_t *sr_plan_domain(int32_t index);
-
 /* Checks a table (ABI, sizes, indices, ranges) the way sr_model_validate checks a model. */
 sr_status sr_plan_domain_validate(const sr_plan_domain_t *domain);
 
-/* The table of plan->domain among the compiled ones, NULL if none. */
-const sr_plan_domain_t *sr_plan_find_domain(int32_t id);
+/* The binding tables plans are instantiated through, filled once at init from a list such
+ * as the generated one (runtime/bindings/sr_bindings.h: sr_bindings_all,
+ * SR_BINDINGS_COUNT). Caller-owned; it points into the list, which must outlive it (the
+ * generated one is static). Fields read-only for the application. */
+typedef struct {
+    const sr_plan_domain_t *const *domains;
+    int32_t n_domains;
+} sr_plan_registry_t;
 
-/* Builds the executable chain of `plan` from the measured state `s`: validates the plan
- * against its domain's table and returns the first failure, with *err saying where:
- *   SR_E_PLAN_DOMAIN    unknown domain, abi != SR_PLAN_ABI
+/* Validates every table once, so instantiation need not: SR_E_ARG for a null registry, a
+ * negative n, or a null list with n > 0; the code of sr_plan_domain_validate for a table
+ * that fails it (SR_E_CONFIG for a null one); SR_E_CONFIG for two tables with one id. On
+ * error the registry is left empty (every plan then fails with SR_E_PLAN_DOMAIN). */
+sr_status sr_plan_registry_init(sr_plan_registry_t *r, const sr_plan_domain_t *const *domains,
+                                int32_t n);
+
+/* The table with domain id `id` in the registry, NULL if none (or a null registry). */
+const sr_plan_domain_t *sr_plan_find_domain(const sr_plan_registry_t *r, int32_t id);
+
+/* Builds the executable chain of `plan` from the measured state `s` through its domain's
+ * table in registry r (initialised by sr_plan_registry_init): validates the plan against
+ * the table and returns the first failure, with *err saying where:
+ *   SR_E_ARG            a null argument
+ *   SR_E_PLAN_DOMAIN    no table in r with plan->domain, abi != SR_PLAN_ABI
  *   SR_E_CAPACITY       a count outside its array
  *   SR_E_NOT_FINITE     NaN/inf in a coordinate, a range or the measured state
  *   SR_E_PLAN_OPERATOR  unknown operator id
@@ -158,8 +175,9 @@ const sr_plan_domain_t *sr_plan_find_domain(int32_t id);
  * and the chain's own validation (sr_chain_validate) after that. Parameter ids: step k's
  * parameter i is k * SR_MAX_PARAMS_PER_ACTION + i, unless a link shares it with its
  * producer's. On SR_OK *chain is validated, ready for sr_chain_fill(chain, plan->mode). */
-sr_status sr_plan_instantiate(const sr_plan_t *plan, const sr_actions_state_t *s,
-                              sr_chain_t *chain, sr_plan_error_t *err);
+sr_status sr_plan_instantiate(const sr_plan_registry_t *r, const sr_plan_t *plan,
+                              const sr_actions_state_t *s, sr_chain_t *chain,
+                              sr_plan_error_t *err);
 
 #ifdef __cplusplus
 }

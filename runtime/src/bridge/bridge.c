@@ -48,6 +48,8 @@ static srmsg_plan_t rx_plan;
 /* The latest accepted state as received, for the plan requests (valid while the bridge's
  * have_state is set). */
 static srmsg_state_t rx_last_state;
+/* A bridge given no binding tables knows no domain. */
+static const sr_plan_registry_t no_bindings = {NULL, 0};
 
 /* An lcm-gen decoder takes the buffer (its length is an int)... */
 static bool decodable(const void *buf, const void *out, size_t len)
@@ -437,6 +439,7 @@ sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suff
     b->await_plan = false;
     b->chain_from_plan = false;
     b->plan_pending = false;
+    b->bindings = &no_bindings;
     b->plan_err = (sr_plan_error_t){0, -1};
     b->have_state = false;
     b->last_state_running = false;
@@ -448,6 +451,14 @@ sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suff
      * subscribed: LCM opens its receive socket on the first subscription, and a peer that
      * sees the status may send at once. */
     b->wall_last_status_us = wall_us - 1000000;
+    return SR_OK;
+}
+
+sr_status sr_bridge_set_bindings(sr_bridge_t *b, const sr_plan_registry_t *bindings)
+{
+    if (b == NULL)
+        return SR_E_ARG;
+    b->bindings = bindings != NULL ? bindings : &no_bindings;
     return SR_OK;
 }
 
@@ -576,7 +587,7 @@ static void answer_state(sr_bridge_t *b, const sr_bridge_state_msg_t *m, int64_t
 /* Instantiates and fills the chain of plan p from the measured state s (in rx_chain). */
 static sr_status make_chain(sr_bridge_t *b, const sr_plan_t *p, const sr_actions_state_t *s)
 {
-    sr_status st = sr_plan_instantiate(p, s, &b->rx_chain.chain, &b->plan_err);
+    sr_status st = sr_plan_instantiate(b->bindings, p, s, &b->rx_chain.chain, &b->plan_err);
     if (st == SR_OK) {
         st = sr_chain_fill(&b->rx_chain.chain, p->mode);
         b->plan_err = (sr_plan_error_t){0, -1};

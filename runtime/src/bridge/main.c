@@ -11,6 +11,7 @@
 #include "sr/bridge.h"
 #include "sr/model.h"
 #include "sr/refine.h"
+#include "sr_bindings.h"
 #include "sr_models.h"
 
 static volatile sig_atomic_t quit;
@@ -210,17 +211,20 @@ int main(int argc, char **argv)
     }
     sr_bridge_set_await_plan(&bridge, await_plan != 0);
     /* The generated binding tables (runtime/bindings/): each must validate, ids unique. */
-    for (int32_t i = 0; i < sr_plan_n_domains(); ++i) {
-        const sr_plan_domain_t *d = sr_plan_domain(i);
-        const sr_status ds = sr_plan_domain_validate(d);
-        if (ds != SR_OK || sr_plan_find_domain(d->id) != d) {
-            fprintf(stderr, "sr_runtime: binding table %d (%s): %s\n", (int)i,
-                    d != NULL && d->name != NULL ? d->name : "?",
-                    ds != SR_OK ? sr_status_str(ds) : "domain id used twice");
-            destroy_lcms(&lcms);
-            return 1;
-        }
+    static sr_plan_registry_t bindings;
+    const sr_status bs = sr_plan_registry_init(&bindings, sr_bindings_all, SR_BINDINGS_COUNT);
+    if (bs != SR_OK) {
+        int32_t bad = 0; /* the first that fails alone; none: two share an id */
+        while (bad < SR_BINDINGS_COUNT && sr_plan_domain_validate(sr_bindings_all[bad]) == SR_OK)
+            ++bad;
+        const sr_plan_domain_t *d = bad < SR_BINDINGS_COUNT ? sr_bindings_all[bad] : NULL;
+        fprintf(stderr, "sr_runtime: binding table %s: %s\n",
+                d != NULL && d->name != NULL ? d->name : "?",
+                bad < SR_BINDINGS_COUNT ? sr_status_str(bs) : "domain id used twice");
+        destroy_lcms(&lcms);
+        return 1;
     }
+    sr_bridge_set_bindings(&bridge, &bindings);
     /* The generated action models (runtime/models/), for predictions and refinement. */
     static sr_model_registry_t models;
     static sr_clock_t wall;

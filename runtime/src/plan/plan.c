@@ -17,14 +17,33 @@ _Static_assert(SR_ACTIONS_N_START <= SR_MAX_PARAMS_PER_ACTION, "start parameters
 
 /* ---- the binding tables ---------------------------------------------------------------- */
 
-const sr_plan_domain_t *sr_plan_find_domain(int32_t id)
+sr_status sr_plan_registry_init(sr_plan_registry_t *r, const sr_plan_domain_t *const *domains,
+                                int32_t n)
 {
-    const int32_t n = sr_plan_n_domains();
+    if (r == NULL)
+        return SR_E_ARG;
+    *r = (sr_plan_registry_t){NULL, 0};
+    if (n < 0 || (n > 0 && domains == NULL))
+        return SR_E_ARG;
     for (int32_t i = 0; i < n; ++i) {
-        const sr_plan_domain_t *d = sr_plan_domain(i);
-        if (d != NULL && d->id == id)
-            return d;
+        const sr_status st = sr_plan_domain_validate(domains[i]);
+        if (st != SR_OK)
+            return st == SR_E_ARG ? SR_E_CONFIG : st;
+        for (int32_t j = 0; j < i; ++j)
+            if (domains[j]->id == domains[i]->id)
+                return SR_E_CONFIG; /* a plan_t.domain must name one table */
     }
+    *r = (sr_plan_registry_t){domains, n};
+    return SR_OK;
+}
+
+const sr_plan_domain_t *sr_plan_find_domain(const sr_plan_registry_t *r, int32_t id)
+{
+    if (r == NULL)
+        return NULL;
+    for (int32_t i = 0; i < r->n_domains; ++i)
+        if (r->domains[i]->id == id)
+            return r->domains[i];
     return NULL;
 }
 
@@ -373,21 +392,21 @@ static void share_ranges(sr_chain_t *c)
     }
 }
 
-sr_status sr_plan_instantiate(const sr_plan_t *plan, const sr_actions_state_t *s,
-                              sr_chain_t *chain, sr_plan_error_t *err)
+sr_status sr_plan_instantiate(const sr_plan_registry_t *r, const sr_plan_t *plan,
+                              const sr_actions_state_t *s, sr_chain_t *chain,
+                              sr_plan_error_t *err)
 {
     if (err != NULL)
         *err = (sr_plan_error_t){0, -1};
-    if (plan == NULL || s == NULL || chain == NULL || err == NULL)
+    if (r == NULL || plan == NULL || s == NULL || chain == NULL || err == NULL)
         return SR_E_ARG;
     sr_chain_reset(chain);
     if (plan->abi != SR_PLAN_ABI)
         return SR_E_PLAN_DOMAIN;
-    const sr_plan_domain_t *dom = sr_plan_find_domain(plan->domain);
+    /* The registry validated its tables once (sr_plan_registry_init). */
+    const sr_plan_domain_t *dom = sr_plan_find_domain(r, plan->domain);
     if (dom == NULL)
         return SR_E_PLAN_DOMAIN;
-    if (sr_plan_domain_validate(dom) != SR_OK)
-        return SR_E_CONFIG; /* the runtime's own table is broken, not the plan */
     if (plan->n_symbols < 0 || plan->n_symbols > SR_PLAN_MAX_SYMBOLS || plan->n_steps < 1 ||
         plan->n_steps > SR_PLAN_MAX_STEPS || plan->n_links < 0 ||
         plan->n_links > SR_PLAN_MAX_LINKS)
