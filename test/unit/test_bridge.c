@@ -2,8 +2,9 @@
  * docs/protocol.md through a fake transport (no sockets): epochs, one command per state,
  * events, malformed input, stale inputs; plans (SR_PLAN) and await-plan mode: stop answers,
  * plan requests and their rate limit, rejected plans, a plan before its epoch's first
- * state, a failed chain asking for a new plan; the arm's domain (sr_runtime --domain arm):
- * its channels and types, the hold, a chain of reaches in closed loop, stale inputs. */
+ * state, a failed chain asking for a new plan; the chain report (SR_CHAIN_REPORT) of a
+ * fixed chain, a planned one and a chain of reaches; the arm's domain (sr_runtime --domain
+ * arm): its channels and types, the hold, a chain of reaches in closed loop, stale inputs. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -132,12 +133,20 @@ static void test_decode_chain(void **state)
 /* ---- the protocol through a fake transport ------------------------------------------- */
 
 typedef struct {
-    int n_cmd, n_status, n_exec, n_request, n_moving, n_stop;
+    int n_cmd, n_status, n_exec, n_request, n_moving, n_stop, n_report;
+    int n_status_at_report; /* statuses published before the latest report */
     srmsg_cmd_t cmd;
     srmsg_runtime_status_t status;
     srmsg_exec_event_t exec[4];
     srmsg_plan_request_t request;
+    srmsg_chain_report_t report;
 } sink_t;
+
+static void take_report(const void *data, size_t len, srmsg_chain_report_t *r, int *n)
+{
+    assert_int_equal(srmsg_chain_report_t_decode(data, 0, (int)len, r), (int)len);
+    ++*n;
+}
 
 static int sink_publish(void *ctx, const char *channel, const void *data, size_t len)
 {
@@ -161,6 +170,9 @@ static int sink_publish(void *ctx, const char *channel, const void *data, size_t
     } else if (strcmp(channel, "SR_PLAN_REQUEST_t1") == 0) {
         assert_int_equal(srmsg_plan_request_t_decode(data, 0, (int)len, &s->request), (int)len);
         s->n_request++;
+    } else if (strcmp(channel, "SR_CHAIN_REPORT_t1") == 0) {
+        take_report(data, len, &s->report, &s->n_report);
+        s->n_status_at_report = s->n_status;
     } else if (strcmp(channel, "SR_REFINE_t1") == 0) {
         /* greedy and refined chains only; these tests run default ones */
         fail_msg("published on %s", channel);
@@ -728,6 +740,138 @@ static void test_failed_plan_chain_asks_again(void **state)
     }
 }
 
+/* ---- the chain report ------------------------------------------------------------------ */
+
+/* The report against the loaded chain c: types, ids, free flags, values, and the free
+ * ranges as sr_chain_validate resolved them over each id; bound ones lo = hi = value. */
+static void assert_report_is_chain(const srmsg_chain_report_t *r, const sr_chain_t *c)
+{
+    assert_int_equal(r->n_actions, c->n_actions);
+    for (int32_t a = 0; a < c->n_actions; ++a) {
+        const srmsg_action_t *ra = &r->actions[a];
+        assert_int_equal(ra->type, c->actions[a].type);
+        assert_int_equal(ra->n_params, c->actions[a].n_params);
+        for (int32_t i = 0; i < ra->n_params; ++i) {
+            const sr_chain_value_t *v = &c->values[c->slot[a][i]];
+            assert_int_equal(ra->param_id[i], c->actions[a].params[i].id);
+            assert_int_equal(ra->is_free[i], v->is_free);
+            assert_memory_equal(&ra->value[i], &v->value, sizeof v->value);
+            if (v->is_free)
+                assert_true(ra->lo[i] == v->lo && ra->hi[i] == v->hi);
+            else
+                assert_true(ra->lo[i] == v->value && ra->hi[i] == v->value);
+        }
+    }
+}
+
+/* One report per accepted chain, before its READY: a fixed chain's ranges intersected over
+ * each id; a planned chain as the registry instantiates it (from the latest state, or from
+ * the first state of its epoch when the plan came before it); none for a refused chain or
+ * plan, nor for a plan repeated. */
+static void test_chain_report(void **state)
+{
+    (void)state;
+    memset(&sink, 0, sizeof sink);
+    int64_t wall = 0;
+    sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall);
+    sr_bridge_set_bindings(&bridge, &bindings);
+    assert_string_equal(bridge.ch.chain_report, "SR_CHAIN_REPORT_t1");
+
+    /* A fixed chain in greedy mode whose two actions give ids 13 and 14 different ranges. */
+    static srmsg_chain_t c;
+    int n = encode_chain(5, 2);
+    srmsg_chain_t_decode(buf, 0, n, &c);
+    c.mode = SRMSG_CHAIN_T_MODE_GREEDY;
+    c.actions[0].hi[7] = 2.0;  /* id 14: [0, 2] here, [0.1, 0.3] in dribbleBall */
+    c.actions[1].lo[3] = 0.1;
+    c.actions[1].lo[2] = -1.0; /* id 13: [-pi, pi] in approachBall, [-1, 2] here */
+    c.actions[1].hi[2] = 2.0;
+    n = srmsg_chain_t_encode(buf, 0, sizeof buf, &c);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, wall), SR_OK);
+    assert_int_equal(sink.n_report, 1);
+    assert_int_equal(sink.n_status_at_report, 0); /* before the READY it announces */
+    assert_int_equal(sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    const srmsg_chain_report_t *r = &sink.report;
+    assert_true(r->chain_seq == 5 && r->epoch == 2 && r->mode == SRMSG_CHAIN_T_MODE_GREEDY &&
+                r->status == SR_OK && !r->from_plan && r->n_actions == 2);
+    for (int a = 0; a < 2; ++a) {
+        const srmsg_action_t *ra = &r->actions[a];
+        const int p13 = a == 0 ? 6 : 2, p14 = a == 0 ? 7 : 3;
+        assert_true(ra->param_id[p13] == 13 && ra->is_free[p13]);
+        assert_true(ra->lo[p13] == -1.0 && ra->hi[p13] == 2.0);
+        assert_true(ra->param_id[p14] == 14 && ra->is_free[p14]);
+        assert_true(ra->lo[p14] == 0.1 && ra->hi[p14] == 0.3);
+        assert_true(ra->value[p14] == 0.3); /* the default fill: the top of a speed range */
+    }
+    assert_true(!r->actions[0].is_free[4] && r->actions[0].value[4] == 2.0 &&
+                r->actions[0].lo[4] == 2.0 && r->actions[0].hi[4] == 2.0);
+    assert_true(r->actions[1].param_id[4] == 21 && r->actions[1].value[4] == 4.0);
+    assert_report_is_chain(r, &bridge.rx_chain.chain);
+    /* A refused chain: no report. */
+    c.actions[0].lo[7] = 3.0;
+    n = srmsg_chain_t_encode(buf, 0, sizeof buf, &c);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, wall), SR_E_RANGE);
+    assert_int_equal(sink.n_report, 1);
+
+    /* A plan for the epoch of the latest state: the chain the registry makes from that
+     * state, reported once, shared ids and the link's range on vtrag included. */
+    plant_t pl;
+    plant_init(&pl, 0.5, -0.25, 0.3, 0.4, 2, 0);
+    srmsg_state_t m = state_of(&pl, 0, 3);
+    send_state(&m, wall);
+    const sr_plan_t p = a_plan(80, 3);
+    assert_int_equal(send_plan(&p, wall), SR_OK);
+    assert_int_equal(sink.n_report, 2);
+    r = &sink.report;
+    assert_true(r->chain_seq == 80 && r->epoch == 3 && r->from_plan && r->n_actions == 2 &&
+                r->mode == SR_CHAIN_MODE_DEFAULT && r->status == SR_OK);
+    static sr_chain_t expect;
+    sr_plan_error_t err;
+    const sr_actions_state_t s = {.x = pl.x, .y = pl.y, .phi = pl.phi, .v = pl.v,
+                                  .omega = pl.omega, .ball_x = pl.ball_x, .ball_y = pl.ball_y};
+    assert_int_equal(sr_plan_instantiate(&bindings, &p, &s, &expect, &err), SR_OK);
+    assert_int_equal(sr_chain_fill(&expect, p.mode), SR_OK);
+    assert_report_is_chain(r, &expect);
+    const srmsg_action_t *ap = &r->actions[0], *dr = &r->actions[1];
+    assert_true(ap->type == SRMSG_ACTION_T_ACTION_APPROACH_BALL &&
+                dr->type == SRMSG_ACTION_T_ACTION_DRIBBLE_BALL);
+    assert_true(fabs(ap->value[0] - (0.5 + SR_DRIBBLER_OFFSET * cos(0.3))) < 1e-12);
+    assert_true(!ap->is_free[0] && ap->value[3] == 0.4);
+    for (int i = 0; i < 4; ++i) /* dribbleBall starts where approachBall ends: one id */
+        assert_int_equal(dr->param_id[i], ap->param_id[4 + i]);
+    assert_true(ap->is_free[6] && ap->lo[6] == -PI && ap->hi[6] == PI);
+    assert_true(ap->is_free[7] && ap->lo[7] == 0.0 && ap->hi[7] == 0.3); /* [0, 2] and the link */
+    assert_true(dr->is_free[3] && dr->lo[3] == 0.0 && dr->hi[3] == 0.3);
+    assert_true(!dr->is_free[7] && dr->value[7] == 0.0); /* at rest at the plan's end */
+    /* The same plan again (the node's answer to a repeated request): no second report. */
+    assert_int_equal(send_plan(&p, wall), SR_OK);
+    assert_int_equal(sink.n_report, 2);
+    /* A plan that does not instantiate: no report. */
+    sr_plan_t bad = a_plan(81, 3);
+    bad.steps[0].op = 99;
+    assert_int_equal(send_plan(&bad, wall), SR_E_PLAN_OPERATOR);
+    assert_int_equal(sink.n_report, 2);
+    /* A plan before its epoch's first state: reported when that state makes its chain. */
+    const sr_plan_t later = a_plan(82, 4);
+    assert_int_equal(send_plan(&later, wall), SR_OK);
+    assert_int_equal(sink.n_report, 2);
+    plant_init(&pl, -1.0, 0.5, 0.0, 0.0, 2, 0);
+    m = state_of(&pl, 0, 4);
+    send_state(&m, wall + 10000);
+    assert_int_equal(sink.n_report, 3);
+    assert_true(sink.report.chain_seq == 82 && sink.report.epoch == 4 && sink.report.from_plan);
+    assert_true(sink.report.actions[0].value[0] == -1.0 + SR_DRIBBLER_OFFSET);
+    assert_report_is_chain(&sink.report, &bridge.rx_chain.chain);
+
+    /* The largest report fits the bridge's buffer. */
+    static srmsg_chain_report_t full;
+    memset(&full, 0, sizeof full);
+    full.n_actions = SR_MAX_ACTIONS;
+    for (int a = 0; a < SR_MAX_ACTIONS; ++a)
+        full.actions[a].n_params = SR_MAX_PARAMS_PER_ACTION;
+    assert_true(srmsg_chain_report_t_encoded_size(&full) <= SR_BRIDGE_TX_MAX);
+}
+
 /* ---- the arm (sr_runtime --domain arm) ------------------------------------------------- */
 
 static int encode_arm_state(const srmsg_arm_state_t *m)
@@ -785,10 +929,11 @@ static void test_decode_arm_state(void **state)
 }
 
 typedef struct {
-    int n_cmd, n_status, n_exec, n_stop;
+    int n_cmd, n_status, n_exec, n_stop, n_report;
     srmsg_arm_cmd_t cmd;
     srmsg_runtime_status_t status;
     srmsg_exec_event_t exec[4];
+    srmsg_chain_report_t report;
 } arm_sink_t;
 
 static int arm_sink_publish(void *ctx, const char *channel, const void *data, size_t len)
@@ -805,6 +950,8 @@ static int arm_sink_publish(void *ctx, const char *channel, const void *data, si
         assert_true(s->n_exec < 4);
         srmsg_exec_event_t *e = &s->exec[s->n_exec++];
         assert_int_equal(srmsg_exec_event_t_decode(data, 0, (int)len, e), (int)len);
+    } else if (strcmp(channel, "SR_CHAIN_REPORT_ARM_t1") == 0) {
+        take_report(data, len, &s->report, &s->n_report);
     } else {
         fail_msg("published on %s", channel); /* no plan requests, no soccer channels */
     }
@@ -862,6 +1009,7 @@ static void test_arm_protocol(void **state)
     assert_string_equal(bridge.ch.exec, "SR_EXEC_ARM_t1");
     assert_string_equal(bridge.ch.refine, "SR_REFINE_ARM_t1");
     assert_string_equal(bridge.ch.status, "SR_RT_STATUS_ARM_t1");
+    assert_string_equal(bridge.ch.chain_report, "SR_CHAIN_REPORT_ARM_t1");
     assert_int_equal(sr_bridge_set_await_plan(&bridge, true), SR_E_CONFIG);
     assert_int_equal(sr_bridge_set_await_plan(&bridge, false), SR_OK);
     assert_int_equal(sr_bridge_poll(&bridge, wall), SR_OK);
@@ -901,9 +1049,30 @@ static void test_arm_protocol(void **state)
     assert_int_equal(bridge.n_plan, 0);
 
     /* A chain of reaches for epoch 9: READY; a state of epoch 8 is held, the chain waits. */
+    assert_int_equal(arm_sink.n_report, 0); /* refused chains are not reported */
     n = encode_reach_chain(31, 9);
     assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_ARM_t1", buf, (size_t)n, wall), SR_OK);
     assert_int_equal(arm_sink.status.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    /* Its report: three reaches, the inner way-points' velocities free in [0, 1] (each shared
+     * by two reaches, one id), filled with 0; the rest bound. */
+    assert_int_equal(arm_sink.n_report, 1);
+    const srmsg_chain_report_t *rep = &arm_sink.report;
+    assert_true(rep->chain_seq == 31 && rep->epoch == 9 && rep->n_actions == 3 &&
+                rep->status == SR_OK && !rep->from_plan && rep->mode == SR_CHAIN_MODE_DEFAULT);
+    for (int k = 0; k < 3; ++k) {
+        const srmsg_action_t *a = &rep->actions[k];
+        assert_true(a->type == SRMSG_ACTION_T_ACTION_REACH && a->n_params == 8);
+        for (int i = 0; i < 8; ++i) {
+            const int wp = k + i / 4;
+            assert_int_equal(a->param_id[i], 10 * wp + i % 4 + 1);
+            const bool free_v = i % 4 >= 2 && wp > 0 && wp < 3;
+            assert_int_equal(a->is_free[i], free_v);
+            if (free_v)
+                assert_true(a->lo[i] == 0.0 && a->hi[i] == 1.0 && a->value[i] == 0.0);
+            else
+                assert_true(a->lo[i] == a->value[i] && a->hi[i] == a->value[i]);
+        }
+    }
     assert_int_equal(arm_sink.status.chain_seq, 31);
     m = an_arm_state(1, 8, &arm);
     assert_int_equal(send_arm_state(&m, wall), SR_OK);
@@ -1015,6 +1184,7 @@ int main(void)
         cmocka_unit_test(test_await_plan),
         cmocka_unit_test(test_plan_before_its_state),
         cmocka_unit_test(test_failed_plan_chain_asks_again),
+        cmocka_unit_test(test_chain_report),
         cmocka_unit_test(test_decode_arm_state),
         cmocka_unit_test(test_arm_protocol),
         cmocka_unit_test(test_arm_stale),

@@ -24,7 +24,8 @@ extern "C" {
 #endif
 
 #define SR_BRIDGE_CHANNEL_MAX 64   /* longest channel name, suffix and NUL included */
-#define SR_BRIDGE_TX_MAX 512       /* largest encoded message the bridge publishes */
+#define SR_BRIDGE_TX_MAX 2048      /* largest encoded message the bridge publishes: a
+                                      chain_report_t of 8 actions (test_bridge checks it) */
 /* Await-plan mode: plan requests at most this often while no chain runs (wall time). */
 #define SR_BRIDGE_PLAN_REQUEST_US 500000
 
@@ -59,7 +60,8 @@ typedef struct {
     char state[SR_BRIDGE_CHANNEL_MAX], cmd[SR_BRIDGE_CHANNEL_MAX],
         chain[SR_BRIDGE_CHANNEL_MAX], exec[SR_BRIDGE_CHANNEL_MAX],
         status[SR_BRIDGE_CHANNEL_MAX], refine[SR_BRIDGE_CHANNEL_MAX],
-        plan[SR_BRIDGE_CHANNEL_MAX], plan_request[SR_BRIDGE_CHANNEL_MAX];
+        plan[SR_BRIDGE_CHANNEL_MAX], plan_request[SR_BRIDGE_CHANNEL_MAX],
+        chain_report[SR_BRIDGE_CHANNEL_MAX];
 } sr_bridge_channels_t;
 
 /* What the next plan request says (plan_request_t). */

@@ -7,6 +7,7 @@
 #include "srmsg_action_t.h"
 #include "srmsg_arm_cmd_t.h"
 #include "srmsg_arm_state_t.h"
+#include "srmsg_chain_report_t.h"
 #include "srmsg_chain_t.h"
 #include "srmsg_cmd_t.h"
 #include "srmsg_exec_event_t.h"

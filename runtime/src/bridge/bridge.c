@@ -48,6 +48,8 @@ static srmsg_plan_t rx_plan;
 /* The latest accepted state as received, for the plan requests (valid while the bridge's
  * have_state is set). */
 static srmsg_state_t rx_last_state;
+/* The report of the chain just loaded: 2 kB, kept off the stack. */
+static srmsg_chain_report_t tx_report;
 /* A bridge given no binding tables knows no domain. */
 static const sr_plan_registry_t no_bindings = {NULL, 0};
 
@@ -318,6 +320,38 @@ static void request_plan(sr_bridge_t *b, int32_t epoch, int32_t plan_seq, sr_sta
     publish_request(b, wall_us);
 }
 
+/* The chain as loaded (validated and filled): per parameter its id, free flag and value,
+ * and a free one's range intersected over its id (sr_chain_validate's `values`), so that no
+ * reader recomputes them or instantiates a plan again (docs/protocol.md). */
+static void publish_chain_report(sr_bridge_t *b, const sr_bridge_chain_msg_t *m, bool from_plan)
+{
+    const sr_chain_t *c = &m->chain;
+    srmsg_chain_report_t *r = &tx_report;
+    memset(r, 0, sizeof *r);
+    r->utime = sr_clock_now_us(&b->clock);
+    r->chain_seq = m->seq;
+    r->epoch = m->epoch;
+    r->mode = m->mode;
+    r->status = SR_OK;
+    r->from_plan = from_plan;
+    r->n_actions = c->n_actions;
+    for (int32_t a = 0; a < c->n_actions && a < SR_MAX_ACTIONS; ++a) {
+        const sr_chain_action_t *ca = &c->actions[a];
+        srmsg_action_t *ra = &r->actions[a];
+        ra->type = ca->type;
+        ra->n_params = ca->n_params;
+        for (int32_t i = 0; i < ca->n_params && i < SR_MAX_PARAMS_PER_ACTION; ++i) {
+            const sr_chain_value_t *v = &c->values[c->slot[a][i]];
+            ra->param_id[i] = ca->params[i].id;
+            ra->is_free[i] = v->is_free;
+            ra->value[i] = v->value;
+            ra->lo[i] = v->is_free ? v->lo : v->value;
+            ra->hi[i] = v->is_free ? v->hi : v->value;
+        }
+    }
+    publish(b, b->ch.chain_report, srmsg_chain_report_t_encode(b->tx, 0, (int)sizeof b->tx, r));
+}
+
 /* The refinement of a greedy or refined chain's action, just before its event. */
 static void publish_refine(sr_bridge_t *b, const sr_exec_event_t *ev)
 {
@@ -411,6 +445,8 @@ sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suff
         st = channel_name(b->ch.plan, "SR_PLAN", sfx);
     if (st == SR_OK)
         st = channel_name(b->ch.plan_request, "SR_PLAN_REQUEST", sfx);
+    if (st == SR_OK)
+        st = channel_name(b->ch.chain_report, "SR_CHAIN_REPORT", sfx);
     if (st != SR_OK)
         return st;
     b->domain = domain;
@@ -626,6 +662,7 @@ static sr_status load_plan(sr_bridge_t *b, const sr_plan_t *p, const sr_actions_
     b->n_chain++;
     b->chain_from_plan = true;
     b->plan_pending = false;
+    publish_chain_report(b, &b->rx_chain, true);
     ready(b, p->seq, p->epoch, wall_us);
     return SR_OK;
 }
@@ -695,6 +732,7 @@ static sr_status handle_chain(sr_bridge_t *b, const void *buf, size_t len, int64
         return st;
     }
     b->n_chain++;
+    publish_chain_report(b, &b->rx_chain, false);
     ready(b, b->rx_chain.seq, b->rx_chain.epoch, wall_us);
     return SR_OK;
 }

@@ -18,7 +18,7 @@ static volatile sig_atomic_t quit;
 static sr_bridge_t bridge; /* ~60 kB (the refiners' workspaces): static, not on the stack */
 
 /* The LCM instances: `bus` (--lcm) carries SR_CHAIN and SR_PLAN in and SR_EXEC,
- * SR_REFINE, SR_RT_STATUS, SR_PLAN_REQUEST out;
+ * SR_REFINE, SR_RT_STATUS, SR_PLAN_REQUEST, SR_CHAIN_REPORT out;
  * `state` receives SR_STATE and `cmd` only publishes SR_CMD (so LCM never opens a receive
  * socket for it). Either is `bus` when its URL is absent or the same. With --domain arm
  * the channels are the _ARM ones (SR_STATE_ARM, ...) and there is no SR_PLAN. */
