@@ -1,6 +1,7 @@
 # runtime/: the C runtime. Included by the top-level Makefile, paths relative to the repo.
 #   make runtime        build/runtime/libsr_core.a    the core, no LCM, no heap
-#                       build/runtime/libsr_runtime.so the core for Python ctypes
+#                       build/runtime/libsr_runtime.so the core for Python ctypes, and
+#                                                      sr_limit (sr/limits.h)
 #                       build/bin/sr_runtime           bridge + main, liblcm linked dynamically
 #   make test-runtime   cmocka tests, the no-heap check on the core, the tests under valgrind,
 #                       the plan, arm executor and bridge tests built whole with ASan + UBSan
@@ -19,6 +20,8 @@ RT_CORE_OBJS  := $(patsubst runtime/src/%.c,$(RT_BUILD)/obj/%.o,$(RT_CORE_SRCS))
                  $(patsubst runtime/models/%.c,$(RT_BUILD)/obj/models/%.o,$(RT_MODEL_SRCS)) \
                  $(patsubst runtime/bindings/%.c,$(RT_BUILD)/obj/bindings/%.o,$(RT_BINDING_SRCS))
 RT_CORE_LIB   := $(RT_BUILD)/libsr_core.a
+# The limits by name are for the Python side's checks: in the shared library, not the core.
+RT_LIMITS_OBJ := $(RT_BUILD)/obj/limits/limits.o
 RT_SHARED     := $(RT_BUILD)/libsr_runtime.so
 RT_BIN        := $(BUILD)/bin/sr_runtime
 RT_BRIDGE_OBJ := $(RT_BUILD)/obj/bridge/bridge.o
@@ -56,18 +59,18 @@ $(RT_MAIN_OBJ): runtime/src/bridge/main.c $(LCM_LIB)
 $(RT_CORE_LIB): $(RT_CORE_OBJS)
 	@rm -f $@ && ar rcs $@ $^
 
-$(RT_SHARED): $(RT_CORE_OBJS)
+$(RT_SHARED): $(RT_CORE_OBJS) $(RT_LIMITS_OBJ)
 	$(CC) -shared -o $@ $^ -lm
 
 $(RT_BIN): $(RT_MAIN_OBJ) $(RT_BRIDGE_OBJ) $(RT_CORE_LIB) $(LCM_LIB)
 	@mkdir -p $(@D)
 	$(CC) -o $@ $(RT_MAIN_OBJ) $(RT_BRIDGE_OBJ) $(RT_CORE_LIB) $(LCM_LIB) $(LCM_LIBS) -lm
 
--include $(RT_CORE_OBJS:.o=.d) $(RT_BRIDGE_OBJ:.o=.d) $(RT_MAIN_OBJ:.o=.d)
+-include $(RT_CORE_OBJS:.o=.d) $(RT_LIMITS_OBJ:.o=.d) $(RT_BRIDGE_OBJ:.o=.d) $(RT_MAIN_OBJ:.o=.d)
 
 # ---- tests ----------------------------------------------------------------------------
 RT_TEST_DIR   := test/unit
-RT_TESTS      := status config chain actions exec exec_refine plan reach arm_exec bridge
+RT_TESTS      := status config limits chain actions exec exec_refine plan reach arm_exec bridge
 RT_TEST_BINS  := $(foreach t,$(RT_TESTS),$(RT_BUILD)/test/test_$(t))
 RT_TEST_CFLAGS := $(CFLAGS_BASE) $(RT_INC) -I$(RT_TEST_DIR) -MMD -MP
 RT_PLANT_OBJ  := $(RT_BUILD)/test/plant.o
@@ -80,6 +83,9 @@ $(RT_BUILD)/test/test_bridge.o: $(LCM_LIB)
 
 $(RT_BUILD)/test/test_%: $(RT_BUILD)/test/test_%.o $(RT_PLANT_OBJ) $(RT_CORE_LIB)
 	$(CC) -o $@ $< $(RT_PLANT_OBJ) $(RT_CORE_LIB) $(CMOCKA_LIBS) -lm
+
+$(RT_BUILD)/test/test_limits: $(RT_BUILD)/test/test_limits.o $(RT_LIMITS_OBJ) $(RT_CORE_LIB)
+	$(CC) -o $@ $< $(RT_LIMITS_OBJ) $(RT_CORE_LIB) $(CMOCKA_LIBS) -lm
 
 $(RT_BUILD)/test/test_bridge: $(RT_BUILD)/test/test_bridge.o $(RT_PLANT_OBJ) $(RT_BRIDGE_OBJ) \
                               $(RT_CORE_LIB) $(LCM_LIB)
@@ -112,10 +118,11 @@ $(RT_BUILD)/san/test_bridge: $(RT_TEST_DIR)/test_bridge.c $(RT_TEST_DIR)/plant.c
 # The core must not reach the heap, print, or end the process (STYLE.md): no object may
 # reference these symbols (operator new under its mangled names).
 RT_FORBIDDEN := malloc|calloc|realloc|free|_Znwm|_Znam|_ZnwmRKSt9nothrow_t|_ZnamRKSt9nothrow_t|printf|fprintf|puts|putchar|exit|abort
-check-runtime-heap: $(RT_CORE_OBJS)
-	@bad=$$(nm -u $(RT_CORE_OBJS) | awk '{print $$NF}' | grep -Ex '$(RT_FORBIDDEN)' | sort -u); \
+# sr_limit is not in the core, but keeps its rules all the same.
+check-runtime-heap: $(RT_CORE_OBJS) $(RT_LIMITS_OBJ)
+	@bad=$$(nm -u $(RT_CORE_OBJS) $(RT_LIMITS_OBJ) | awk '{print $$NF}' | grep -Ex '$(RT_FORBIDDEN)' | sort -u); \
 	if [ -n "$$bad" ]; then echo "check-runtime-heap: FAIL, the core references:" $$bad; exit 1; fi; \
-	echo "check-runtime-heap: ok, no heap/stdio/exit symbols in $(words $(RT_CORE_OBJS)) core objects"
+	echo "check-runtime-heap: ok, no heap/stdio/exit symbols in $(words $(RT_CORE_OBJS)) core objects and the limits"
 
 test-runtime: runtime $(RT_TEST_BINS) $(RT_SAN_BINS) check-runtime-heap
 	@set -e; for t in $(RT_TEST_BINS); do echo "== $$t"; $$t; done
