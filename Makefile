@@ -16,9 +16,10 @@ WARN        := -Wall -Wextra -Wpedantic -Wundef -Wdouble-promotion -Wfloat-conve
 CSTD        := -std=c11 -ffp-contract=off
 OPT         ?= -O2 -g
 CFLAGS_BASE := $(CSTD) $(OPT) $(WARN) -fPIC
-# The runtime core is stricter still (STYLE.md), and built at -O3: a model prediction, on
-# every evaluation of the refiner, took 51 ns at -O2 and 47 ns at -O3 (make bench-models).
-# No -ffast-math: the predictions must keep the Python training's bits.
+# The runtime core is stricter still (-Wconversion, -Wmissing-prototypes: docs/runtime.md),
+# and built at -O3: a model prediction is on the refiner's hot path, every evaluation makes
+# one (docs/models.md gives both timings, make bench-models). No -ffast-math: the
+# predictions must keep the Python training's bits.
 CFLAGS_CORE := $(CFLAGS_BASE) -O3 -Wconversion -Wmissing-prototypes
 LCM_CFLAGS   = $(shell pkg-config --cflags lcm)
 LCM_LIBS     = $(shell pkg-config --libs lcm)

@@ -115,8 +115,9 @@ $(RT_BUILD)/san/test_bridge: $(RT_TEST_DIR)/test_bridge.c $(RT_TEST_DIR)/plant.c
 	$(CC) $(RT_SAN_FLAGS) $(RT_LCM_INC) -o $@ $< $(RT_TEST_DIR)/plant.c \
 	    runtime/src/bridge/bridge.c $(RT_SAN_SRCS) $(LCM_LIB) $(LCM_LIBS) $(CMOCKA_LIBS) -lm
 
-# The core must not reach the heap, print, or end the process (STYLE.md): no object may
-# reference these symbols (operator new under its mangled names).
+# The core must not reach the heap, print, or end the process: it runs in a controller's
+# fixed memory and reports through status codes and the log sink (docs/runtime.md). No
+# object may reference these symbols (operator new under its mangled names).
 RT_FORBIDDEN := malloc|calloc|realloc|free|_Znwm|_Znam|_ZnwmRKSt9nothrow_t|_ZnamRKSt9nothrow_t|printf|fprintf|puts|putchar|exit|abort
 # sr_limit is not in the core, but keeps its rules all the same.
 check-runtime-heap: $(RT_CORE_OBJS) $(RT_LIMITS_OBJ)

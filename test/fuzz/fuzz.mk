@@ -24,7 +24,7 @@ FUZZ_SEEDS    := $(FUZZ_BUILD)/fuzz_plan_seeds
 FUZZ_CORPUS   := $(FUZZ_BUILD)/corpus
 FUZZ_RUNS     ?= 300000
 FUZZ_TIME     ?= 600
-# An encoded plan_t is 3,885 bytes: room for it, and for a little more.
+# Room for an encoded plan_t (fixed size, docs/protocol.md gives it), and for a little more.
 FUZZ_OPTS     := -seed=1 -max_len=4096 -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/
 
 .PHONY: test-fuzz fuzz

@@ -242,7 +242,7 @@ static double evals_t[MAX_METHODS][MAX_INSTANCES];
 static double ref[MAX_INSTANCES];
 static double chain_times[MAX_INSTANCES];
 static double bnb_times[MAX_INSTANCES];
-#define BNB_CAP 400000L        /* open boxes of one branch and bound (29 MB) */
+#define BNB_CAP 400000L        /* open boxes of one branch and bound (bnb_heap: static) */
 #define BNB_SPLITS 2000000L
 #define BNB_TOL 1e-7           /* relative: optimal to within 1 us in a 10 s chain */
 static bnb_box_t bnb_heap[BNB_CAP];

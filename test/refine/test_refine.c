@@ -455,7 +455,8 @@ static void test_bnb_soccer_optimum(void **state)
         if (b.proven)
             assert_true(fabs(sr_refine_cost(&p, b.x_best) - b.best) == 0.0);
     }
-    /* Measured: 6 of 6 by default; 295 of 300 cases (the rest ran out of splits). */
+    /* Nearly all are proven, a few may run out of splits (printed below; docs/refinement.md
+     * "Figures" for the benchmark's 250). */
     if (proven < n - (n + 9) / 10)
         fail_msg("%d of %d soccer optima proven", proven, n);
     printf("branch and bound: %d of %d soccer optima proven\n", proven, n);

@@ -163,8 +163,8 @@ static void test_goto_pose(void **state)
 }
 
 /* The worst case of a forward-only robot: the goal straight behind, heading the same way.
- * The shortest forward path is two half-turns; the polar law of the old controller took
- * ~10 s with a wide loop here. */
+ * The shortest forward path is two half-turns; the polar law of the old controller drove a
+ * wide loop here (docs/runtime.md "Controllers"). */
 static void test_goto_pose_goal_behind_same_heading(void **state)
 {
     (void)state;
@@ -207,8 +207,8 @@ static void test_approach_near_side(void **state)
 }
 
 /* The paper's figure 1 (robot (0, 1) heading 0, ball (3, 1), arrival heading 135 deg): past
- * the ball, one turn round it, no loop; the old polar controller took 9.9 s on the
- * simulator with a 2 m loop. */
+ * the ball, one turn round it, no loop; the old polar controller looped on the simulator
+ * (docs/runtime.md "Controllers" gives its time). */
 static void test_approach_paper_figure1(void **state)
 {
     (void)state;
@@ -402,7 +402,8 @@ static void test_dribble_property(void **state)
     }
 }
 
-/* The cause of 121 of 122 balls lost in 750 babbling chains on the simulator: approachBall
+/* The cause of most balls lost in babbling on the simulator (docs/runtime.md "Seating the
+ * ball"): approachBall
  * hands over with the ball up to the capture radius ahead of the pocket, often ~2 cm off
  * the centre line, and a dribble that turns at once at the held-ball rate loses it before
  * the roller has pulled it onto the plate. The plant models that (plant.h): first, that it
@@ -697,9 +698,9 @@ static void test_path_time(void **state)
             fail_msg("seed %llu row %ld: %.17g, all six words %.17g", (unsigned long long)seed,
                      i, got, all);
     }
-    /* Measured with the defaults: mean 0.12, worst 0.23 over the 22 goToPose cases of 64;
-     * mean 0.13, worst 0.65, 9 of 667 beyond 30 % over those of 2000 (the estimate plans
-     * with the tightest radius only and ignores the final approach's corridor). */
+    /* The bounds leave room above what the defaults give (printed below; docs/refinement.md
+     * "What the models miss"): the estimate plans with the tightest radius only and ignores
+     * the final approach's corridor. */
     const long n_goto = (n + 2) / 3;
     const double mean = sum / (double)n_goto;
     printf("path_time against goToPose: mean relative error %.3f, worst %.3f, %ld of %ld "

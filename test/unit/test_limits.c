@@ -85,7 +85,7 @@ static void test_named_values(void **state)
                      expect[i].value);
     assert_int_equal(sr_limit_count(), n); /* nothing the list above does not check */
 
-    /* The figures the brief of the Python checks names, as numbers. */
+    /* A few as numbers, the ones the Python side restates most. */
     assert_true(limit("max_actions") == 8.0 && limit("dribbler_offset") == 0.34);
     assert_true(limit("robot_v_max") == 2.0 && limit("reach_v_max") == 1.5 &&
                 limit("reach_accel") == 4.0);

@@ -503,11 +503,13 @@ static void test_profile_property(void **state)
                          t_max[fast], Ti[1 - fast]);
         }
     }
-    /* enough cases exercise every outcome (about 60 % accepted, 30 % unreachable, 10 % over
-     * a limit) */
+    /* enough cases exercise every outcome (accepted, unreachable, over a limit; the shares:
+     * docs/reach.md) */
     if (n >= 64 && !(n_ok > n / 4 && n_unreach > 0 && n_limit > 0))
         fail_msg("seed %llu: %d accepted, %d unreachable, %d over a limit of %ld",
                  (unsigned long long)seed, n_ok, n_unreach, n_limit, n);
+    printf("segments: %d accepted, %d unreachable, %d over a limit of %ld\n", n_ok, n_unreach,
+           n_limit, n);
 }
 
 /* ---- refusals ------------------------------------------------------------------------ */
@@ -735,10 +737,12 @@ static void test_clip_v1_property(void **state)
             assert_memory_equal(&out, &before, sizeof out);
         }
     }
-    /* every outcome occurs: about 60 % plan as given, 20 % lowered, 20 % refused */
+    /* every outcome occurs: planned as given, lowered, refused (the shares: docs/reach.md) */
     if (n >= 64 && !(n_ok > n / 4 && n_clipped > n / 10 && n_refused > 0))
         fail_msg("seed %llu: %ld as given, %ld lowered, %ld refused of %ld",
                  (unsigned long long)seed, n_ok, n_clipped, n_refused, n);
+    printf("v1 lowering: %ld as given, %ld lowered, %ld refused of %ld\n", n_ok, n_clipped,
+           n_refused, n);
 }
 
 /* NaN or inf anywhere in a segment, in the time of eval, the measured state or dt. */

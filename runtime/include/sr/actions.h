@@ -123,8 +123,8 @@ sr_status sr_actions_start(sr_actions_t *a, const sr_config_t *cfg, int32_t type
  * controller would plan at its first step from rest at those parameters, so it carries the
  * path geometry a model tree otherwise has to learn from the pose features (docs/
  * refinement.md, "What the models miss"); the planned feature transforms (sr/features.h)
- * carry it. One estimate costs about 20 predictions (make bench-models). cfg NULL: the
- * default configuration.
+ * carry it. It costs many predictions' time (docs/refinement.md, make bench-models), so the
+ * shipped models do without it. cfg NULL: the default configuration.
  * SR_E_ACTION_TYPE for a type that is not soccer, SR_E_NOT_FINITE for a NaN or infinite
  * parameter, SR_E_ARG for a null params or seconds. */
 sr_status sr_actions_path_time(const sr_config_t *cfg, int32_t type,

@@ -98,8 +98,8 @@ sr_status sr_arm_exec_config_default(sr_arm_exec_config_t *cfg);
  * post-condition's window in one period (2 tol_q < v_max dt). */
 sr_status sr_arm_exec_config_validate(const sr_arm_exec_config_t *cfg);
 
-/* Caller-owned (about 23 kB with the refiner's workspace: make it static); fields are
- * read-only for the application. */
+/* Caller-owned and large with the refiner's workspace (its size: docs/runtime.md): make it
+ * static; fields are read-only for the application. */
 typedef struct {
     bool initialised;
     sr_arm_exec_config_t cfg;

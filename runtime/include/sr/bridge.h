@@ -72,8 +72,8 @@ typedef struct {
     int32_t step, link;
 } sr_bridge_plan_request_t;
 
-/* Caller-owned (about 60 kB, the executors' refiner workspaces and two plans included: make
- * it static). Fields read-only for the application. */
+/* Caller-owned and large (the executors' refiner workspaces and two plans; its size:
+ * docs/runtime.md): make it static. Fields read-only for the application. */
 typedef struct {
     int32_t domain;                /* sr_bridge_domain */
     sr_bridge_channels_t ch;

@@ -45,32 +45,31 @@ extern "C" {
 #define SR_ROBOT_WHEEL_ACCEL 2.5    /* the firmware's ramp of each wheel's rim speed [m/s^2] */
 #define SR_ROBOT_LAT_ACCEL_MAX 2.0  /* v * omega on planned arcs: v <= sqrt(a_lat R) [m/s^2] */
 
-/* ---- dribbling limits (docs/dribbler.md, measured by `make sim-measure`) ------------- *
- * Measured on the simulator: straight dribbling holds up to the top speed; braking holds
- * up to 2.0 m/s^2; a sustained turn with the wheels ramped gently holds 1.25-1.6 rad/s while
- * moving and 0.75 rad/s in place, but stepping omega through the firmware's ramp (up to
- * 15 rad/s^2) loses the ball from ~0.5 rad/s. The defaults keep a margin below those figures
- * and follow the kinematic study the project relies on (~1 rad/s while holding, ~1 m/s
- * aligned, ~0.3 m/s at the turn-rate limit, linear in between). */
+/* ---- dribbling limits --------------------------------------------------------------- *
+ * The simulator's dribbler, measured by `make sim-measure` (the figures: docs/dribbler.md,
+ * and docs/runtime.md "dribbleBall" beside each default), holds the ball only within
+ * limits that depend on how the robot turns and brakes. The defaults keep a margin below
+ * those figures and follow the kinematic study the project relies on (speed falling
+ * linearly with the turn rate from aligned to turning). */
 #define SR_DRIBBLE_V_ALIGNED 1.0    /* top speed with the ball, driving straight [m/s] */
 #define SR_DRIBBLE_V_TURNING 0.3    /* top speed with the ball at the turn-rate limit [m/s] */
-#define SR_DRIBBLE_OMEGA_MAX 1.0    /* yaw rate with the ball (measured: 1.25-1.6) [rad/s] */
-#define SR_DRIBBLE_OMEGA_SPIN 0.6   /* yaw rate with the ball, turning in place (0.75) [rad/s] */
-#define SR_DRIBBLE_ALPHA_MAX 2.0    /* yaw acceleration with the ball (held: <= 3) [rad/s^2] */
-#define SR_DRIBBLE_ACCEL_MAX 1.0    /* speeding up with the ball (never lost) [m/s^2] */
-#define SR_DRIBBLE_DECEL_MAX 1.0    /* braking with the ball (measured: 2.0 braking alone; with
-                                       1.5 it was lost braking into a turn) [m/s^2] */
+#define SR_DRIBBLE_OMEGA_MAX 1.0    /* yaw rate with the ball, below the sustained one [rad/s] */
+#define SR_DRIBBLE_OMEGA_SPIN 0.6   /* yaw rate with the ball, turning in place [rad/s] */
+#define SR_DRIBBLE_ALPHA_MAX 2.0    /* yaw acceleration with the ball, ramped [rad/s^2] */
+#define SR_DRIBBLE_ACCEL_MAX 1.0    /* speeding up with the ball (the plate pushes it) [m/s^2] */
+#define SR_DRIBBLE_DECEL_MAX 1.0    /* braking with the ball, below what braking into a turn
+                                       holds [m/s^2] */
 #define SR_DRIBBLE_R_MIN 0.3        /* tightest planned arc: v_turning / omega_max [m] */
 #define SR_DRIBBLE_R_MAX 2.0        /* widest planned arc [m] */
 #define SR_DRIBBLE_LEAD 0.3         /* straight run into the goal pose [m] */
 #define SR_DRIBBLE_LOOKAHEAD 0.30   /* curvature averaged over v * this [s] */
 #define SR_DRIBBLE_LOST_S 0.5       /* ball out of the dribbler this long: dribbleBall fails */
 /* Seating the ball. approachBall hands over when the ball centre is within the capture
- * radius, typically 4 cm ahead of the pocket; the roller pulls it back onto the plate in
- * 0.15-0.4 s if the robot neither brakes nor turns hard meanwhile. Turning at the held-ball
- * rate before that left it stuck ~1.7 cm out and lost it (115 of 122 losses of the 750
- * babbling chains), and a ball handed over ~2 cm off-centre stuck against a guide post
- * even at 0.3 rad/s. So until the ball has sat on the plate for SEAT_S, the robot steers the
+ * radius, ahead of the pocket; the roller pulls it back onto the plate if the robot neither
+ * brakes nor turns hard meanwhile. Turning at the held-ball rate before that lost most of
+ * the balls lost in babbling, stuck against a guide post, and so did an off-centre
+ * hand-over even at a slow turn (docs/runtime.md "Seating the ball" gives the figures and
+ * the babbling run). So until the ball has sat on the plate for SEAT_S, the robot steers the
  * pocket under the ball (yaw rate SEAT_K times the ball's bearing, at most SEAT_OMEGA),
  * brakes at SEAT_DECEL at most and keeps driving into a ball ahead of the pocket at SEAT_V. */
 #define SR_DRIBBLE_SEAT_TOL 0.004   /* ball centre this close to the dribbler point: seated [m] */

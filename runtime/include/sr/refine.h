@@ -99,9 +99,10 @@ typedef struct {
     double fit[SR_REFINE_POP_MAX], next_fit[SR_REFINE_POP_MAX];
 } sr_refine_work_t;
 
-/* Compass search, 3,000 evaluations, a 5 ms deadline, seed 1, GA population 40. The budget
- * ends a soccer chain's refinement in about 0.5 ms (make bench-refine), so that the run is
- * deterministic; the deadline is a safety net. */
+/* Compass search, 3,000 evaluations, a 5 ms deadline, seed 1, GA population 40. The budget,
+ * not the deadline, ends a soccer chain's refinement, well inside the deadline (its time:
+ * docs/refinement.md, make bench-refine), so that the run is deterministic; the deadline is
+ * a safety net. */
 sr_status sr_refine_opts_default(sr_refine_opts_t *opts);
 
 /* SR_E_ARG (null), SR_E_CONFIG (unknown strategy, budget < 1, a deadline of zero or less,

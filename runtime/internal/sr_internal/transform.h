@@ -1,7 +1,7 @@
-/* sr_internal/transform.h (private to the runtime): the feature transforms of sr/features.h as static
- * inline functions, shared by features.c (the public entry points) and the model evaluator
- * (model.c), which inlines them into every prediction (through a call a prediction took
- * 51 ns, inlined 47: test/model/bench_model.c).
+/* sr_internal/transform.h (private to the runtime): the feature transforms of sr/features.h
+ * as static inline functions, shared by features.c (the public entry points) and the model
+ * evaluator (model.c), which inlines them into every prediction: the call was a large part
+ * of a prediction's time (docs/models.md, make bench-models).
  *
  * Bits: every operation here is an IEEE operation (+ - * / sqrt, exact fmod, compares) in a
  * fixed order, or a glibc call shared with Python (the rare fallbacks below), so the Python
@@ -12,8 +12,8 @@
  * Speed (a lead-pose transform is on the path of every chain prediction, and its time is
  * mostly one long dependency chain: sincos -> lead pose -> atan2 -> wraps -> mirror): no
  * libm call in the common case. sr_tf_atan2 and sr_tf_sincos below are a table lookup and a short
- * polynomial each, within about 2.5 ulp of the exact value (tables and polynomials derived,
- * and their accuracy checked, in test/python/test_features.py). The wrap, the quadrant of
+ * polynomial each, within a few ulp of the exact value (tables and polynomials derived, and
+ * their accuracy checked against a bound of 3 ulp, in test/python/test_features.py). The wrap, the quadrant of
  * atan2 and the mirror select from small tables by comparison bits instead of taking
  * data-dependent branches. The branches left go one way except on inputs the field never
  * makes (headings beyond 2^16 rad, infinite distances, angle differences beyond 3 pi), or
@@ -91,7 +91,7 @@ extern const double sr_features_atan_tab_[33][8];
 #define SR_SC_C2_ 0x1.0b4611a626331p-37
 #define SR_SC_MAX_ 0x1p+16
 
-/* sin a and cos a, within about 2.5 ulp: table entry (s, c) of the nearest k pi/16 and the
+/* sin a and cos a, within a few ulp: table entry (s, c) of the nearest k pi/16 and the
  * Taylor polynomials of sin r (to r^9) and cos r - 1 (to r^8), coefficients the doubles
  * nearest (-1)^n/(2n+1)! and (-1)^n/(2n)!, truncation below 1e-16 for |r| <= pi/32; sin a = s + (c sin r + s (cos r - 1)), cos a = c + (c (cos r - 1) - s sin r).
  * |a| > 2^16 (never a heading): glibc's sin and cos. */
@@ -122,7 +122,7 @@ static inline void sr_tf_sincos(double a, double *sn, double *cs)
 extern const double sr_features_atan2_off_[8];
 extern const double sr_features_atan2_mul_[8];
 
-/* sr_tf_atan2(y, x): atan2 for finite x, y, not both zero, within about 2.5 ulp, with glibc's values on
+/* sr_tf_atan2(y, x): atan2 for finite x, y, not both zero, within a few ulp, with glibc's values on
  * the axes (+-0, +-pi/2, +-pi, signed zeros). t = min/max of |x|, |y| in [0, 1]; atan t from
  * the table polynomial of the nearest j/32 (d = t - j/32 is exact), in Estrin's order; then
  * the quadrant. GCC compiles the min/max to a branch, which resolves at once (a select

@@ -48,7 +48,7 @@ static srmsg_plan_t rx_plan;
 /* The latest accepted state as received, for the plan requests (valid while the bridge's
  * have_state is set). */
 static srmsg_state_t rx_last_state;
-/* The report of the chain just loaded: 2 kB, kept off the stack. */
+/* The report of the chain just loaded: 8 actions of 5 arrays each, kept off the stack. */
 static srmsg_chain_report_t tx_report;
 /* A bridge given no binding tables knows no domain. */
 static const sr_plan_registry_t no_bindings = {NULL, 0};

@@ -15,7 +15,7 @@
 #include "sr_models.h"
 
 static volatile sig_atomic_t quit;
-static sr_bridge_t bridge; /* ~60 kB (the refiners' workspaces): static, not on the stack */
+static sr_bridge_t bridge; /* large (the refiners' workspaces, docs/runtime.md): static */
 
 /* The LCM instances: `bus` (--lcm) carries SR_CHAIN and SR_PLAN in and SR_EXEC,
  * SR_REFINE, SR_RT_STATUS, SR_PLAN_REQUEST, SR_CHAIN_REPORT out;

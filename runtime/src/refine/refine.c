@@ -343,7 +343,7 @@ typedef struct {
     uint16_t unary[SR_REFINE_MAX_VARS]; /* terms on the block alone (bit t) */
     uint16_t edge[SR_REFINE_MAX_VARS];  /* terms on the block and its parent */
     int8_t n_unary[SR_REFINE_MAX_VARS], n_edge[SR_REFINE_MAX_VARS];
-} forest_t; /* small: it lives on the stack of a run (about 300 bytes) */
+} forest_t; /* small (a few arrays of SR_REFINE_MAX_TERMS): it lives on the stack of a run */
 
 _Static_assert(SR_REFINE_MAX_TERMS <= 16, "term sets are 16-bit masks");
 _Static_assert(SR_REFINE_MAX_VARS <= 127, "variable and block indices are bytes");
