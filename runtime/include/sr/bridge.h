@@ -24,7 +24,8 @@ extern "C" {
 #endif
 
 #define SR_BRIDGE_CHANNEL_MAX 64   /* longest channel name, suffix and NUL included */
-#define SR_BRIDGE_TX_MAX 512       /* largest encoded message the bridge publishes */
+#define SR_BRIDGE_TX_MAX 2048      /* largest encoded message the bridge publishes: a
+                                      chain_report_t of 8 actions (test_bridge checks it) */
 /* Await-plan mode: plan requests at most this often while no chain runs (wall time). */
 #define SR_BRIDGE_PLAN_REQUEST_US 500000
 
@@ -59,7 +60,8 @@ typedef struct {
     char state[SR_BRIDGE_CHANNEL_MAX], cmd[SR_BRIDGE_CHANNEL_MAX],
         chain[SR_BRIDGE_CHANNEL_MAX], exec[SR_BRIDGE_CHANNEL_MAX],
         status[SR_BRIDGE_CHANNEL_MAX], refine[SR_BRIDGE_CHANNEL_MAX],
-        plan[SR_BRIDGE_CHANNEL_MAX], plan_request[SR_BRIDGE_CHANNEL_MAX];
+        plan[SR_BRIDGE_CHANNEL_MAX], plan_request[SR_BRIDGE_CHANNEL_MAX],
+        chain_report[SR_BRIDGE_CHANNEL_MAX];
 } sr_bridge_channels_t;
 
 /* What the next plan request says (plan_request_t). */
@@ -70,8 +72,8 @@ typedef struct {
     int32_t step, link;
 } sr_bridge_plan_request_t;
 
-/* Caller-owned (about 60 kB, the executors' refiner workspaces and two plans included: make
- * it static). Fields read-only for the application. */
+/* Caller-owned and large (the executors' refiner workspaces and two plans; its size:
+ * docs/runtime.md): make it static. Fields read-only for the application. */
 typedef struct {
     int32_t domain;                /* sr_bridge_domain */
     sr_bridge_channels_t ch;
@@ -91,6 +93,7 @@ typedef struct {
     bool await_plan;               /* stop-answer states and ask while no chain is there */
     bool chain_from_plan;          /* the loaded chain (chain_seq) was made from a plan */
     bool plan_pending;             /* `pending` waits for the first state of its epoch */
+    const sr_plan_registry_t *bindings; /* the tables plans are instantiated through */
     sr_plan_t rx_plan;             /* the plan being handled */
     sr_plan_t pending;
     sr_plan_error_t plan_err;      /* where the last rejected plan failed */
@@ -128,6 +131,11 @@ sr_status sr_bridge_init_domain(sr_bridge_t *bridge, int32_t domain, const char 
  * (sr_exec_set_models, sr_arm_exec_set_models). */
 sr_status sr_bridge_set_models(sr_bridge_t *bridge, const sr_model_registry_t *models,
                                const sr_refine_opts_t *opts, const sr_clock_t *wall);
+
+/* The binding tables plans are instantiated through (sr_plan_registry_init), caller-owned;
+ * they must outlive the bridge. NULL, as after init: none, every plan is rejected with
+ * SR_E_PLAN_DOMAIN. */
+sr_status sr_bridge_set_bindings(sr_bridge_t *bridge, const sr_plan_registry_t *bindings);
 
 /* Await-plan mode (off after init; soccer only, SR_E_CONFIG on an arm bridge): while there is no chain for a state's epoch (IDLE,
  * FAILED, a rejected plan) every state is answered with a zero command flagged FLAG_STOP,
