@@ -101,19 +101,19 @@ def c_files(all_bindings):
     h = [GENERATOR.banner("sr_bindings.h", "every generated binding table (sr/plan.h).", srcs,
                           PLAN_ABI),
          "#ifndef SR_BINDINGS_H", "#define SR_BINDINGS_H", "", '#include "sr/plan.h"', "",
-         GENERATOR.abi_check("sr_bindings.h", PLAN_ABI), f"#define SR_BINDINGS_COUNT {len(bs)}", ""]
+         GENERATOR.abi_check("sr_bindings.h", PLAN_ABI),
+         f"#define SR_BINDINGS_COUNT {len(bs)}", ""]
     h += [f"extern const sr_plan_domain_t sr_bindings_{b.name};" for b in bs]
-    h += ["", "#endif /* SR_BINDINGS_H */"]
+    h += ["", "/* In the order of their domain name, then a NULL: for sr_plan_registry_init. */",
+          "extern const sr_plan_domain_t *const sr_bindings_all[SR_BINDINGS_COUNT + 1];",
+          "", "#endif /* SR_BINDINGS_H */"]
     files["sr_bindings.h"] = "\n".join(h) + "\n"
     c = [GENERATOR.banner("sr_bindings.c", "the index of the binding tables, by domain name.",
                           srcs, PLAN_ABI),
          '#include "sr_bindings.h"', "", GENERATOR.abi_check("sr_bindings.c", PLAN_ABI),
-         "static const sr_plan_domain_t *const all[SR_BINDINGS_COUNT] = {"]
+         "const sr_plan_domain_t *const sr_bindings_all[SR_BINDINGS_COUNT + 1] = {"]
     c += [f"    &sr_bindings_{b.name}, /* id {b.id} */" for b in bs]
-    c += ["};", "",
-          "int32_t sr_plan_n_domains(void)", "{", "    return SR_BINDINGS_COUNT;", "}", "",
-          "const sr_plan_domain_t *sr_plan_domain(int32_t index)", "{",
-          "    return index >= 0 && index < SR_BINDINGS_COUNT ? all[index] : 0;", "}"]
+    c += ["    0,", "};"]
     files["sr_bindings.c"] = "\n".join(c) + "\n"
     return files
 

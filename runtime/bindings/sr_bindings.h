@@ -1,7 +1,7 @@
 /* sr_bindings.h: every generated binding table (sr/plan.h).
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `seamless bindings (make bindings)`.
- * generator: seamless.bindings 1, plan ABI 1
+ * generator: seamless_codegen.bindings 1, plan ABI 1
  * doors: offline/domains/doors/bindings.json, sha256 ef7a84b1e3446d7109e02a260c52d8c2f8cb606bc42d4567ab2de003628ccb2a
  * kitchen: offline/domains/kitchen/bindings.json, sha256 904af18a81c8f435c49e6f8f86a40a6bf233e98332fabfa2955eba4a4cee06f3
  * soccer: offline/domains/soccer/bindings.json, sha256 e667eb23477b8ab0044e82f30900e3b221a8fbe1f0999002372d37327a6912bc */

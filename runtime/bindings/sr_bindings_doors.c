@@ -1,7 +1,7 @@
 /* sr_bindings_doors.c: the binding table of the doors domain (id 2).
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `seamless bindings (make bindings)`.
- * generator: seamless.bindings 1, plan ABI 1
+ * generator: seamless_codegen.bindings 1, plan ABI 1
  * source: offline/domains/doors/bindings.json, sha256 ef7a84b1e3446d7109e02a260c52d8c2f8cb606bc42d4567ab2de003628ccb2a */
 
 #include "sr_bindings.h"

@@ -1,7 +1,7 @@
 /* sr_bindings_kitchen.c: the binding table of the kitchen domain (id 3).
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `seamless bindings (make bindings)`.
- * generator: seamless.bindings 1, plan ABI 1
+ * generator: seamless_codegen.bindings 1, plan ABI 1
  * source: offline/domains/kitchen/bindings.json, sha256 904af18a81c8f435c49e6f8f86a40a6bf233e98332fabfa2955eba4a4cee06f3 */
 
 #include "sr_bindings.h"

@@ -1,7 +1,7 @@
 /* sr_bindings_soccer.c: the binding table of the soccer domain (id 1).
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `seamless bindings (make bindings)`.
- * generator: seamless.bindings 1, plan ABI 1
+ * generator: seamless_codegen.bindings 1, plan ABI 1
  * source: offline/domains/soccer/bindings.json, sha256 e667eb23477b8ab0044e82f30900e3b221a8fbe1f0999002372d37327a6912bc */
 
 #include "sr_bindings.h"
