@@ -1,11 +1,11 @@
 /* sr_model_approach_ball.c: the action model of approachBall (action type 2), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * data: soccer_approachBall.lcmlog
  *   747 rows, sha256 010a2ac7aba7d0c8761018ed3e5dffdf71d4a1495655553b1bddbaaa1af94626
- * options: sha256 85231357bf32d92afc549f2be8163a04f5f654acb512eae5411916d18afe59a6
- *   {"action":"approachBall","action_type":2,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":false,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.11224527042781192,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"lead_pose_50cm"}
+ * options: sha256 b232916e24e54d7ac15965986ee9e46d20b677c325c7ba371f48573fd2d37d80
+ *   {"action":"approachBall","action_type":2,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":false,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.11224527042781193,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"lead_pose_50cm"}
  * test MAE 0.0891 s on 249 held-out rows (fit on the other 498); these tables are fit on all 747.
  * tree: 29 leaves, 57 nodes; features (lead_pose_50cm): dist, a_goal, a_at_goal, vtra, vtrag */
 
@@ -78,35 +78,35 @@ static const sr_model_node_t nodes[SR_MODEL_APPROACH_BALL_N_NODES] = {
 
 /* Leaf models, M5 smoothing folded in: y = c0 + c1 x0 + c2 x1 + ... */
 static const double coef[SR_MODEL_APPROACH_BALL_N_LEAVES][SR_MODEL_APPROACH_BALL_N_FEATURES + 1] = {
-    { 0x1.b07a4c7198788p+0, 0x1.38c45518ca25bp-4, 0x1.1eba7fe975473p-2, -0x1.a1d65358fd9dep-1, 0x1.a47a760d7b256p-4, -0x1.b786d215b611fp-1 }, /* leaf 0 */
-    { 0x1.e0866825fa69fp+1, -0x1.47cfe8d3bd20dp-4, -0x1.a5da748505f38p-4, -0x1.f35696dfda0eep-2, -0x1.94b7bc55a6e54p-3, -0x1.113c43b1a129ep+0 }, /* leaf 1 */
-    { 0x1.d797e4293794fp+0, 0x1.c7c457b6e79a0p-2, 0x1.a9c00f21505c5p-4, -0x1.5b8a5e51d46b6p-1, -0x1.adf87b03a7368p-2, -0x1.e3f5bb0a04f45p-1 }, /* leaf 2 */
-    { 0x1.bd49b24f6e489p+0, 0x1.e289ec88eb7afp-2, 0x1.d0df2b2e95516p-5, -0x1.638e70a84d205p-1, -0x1.b518106185840p-2, -0x1.d5c83d157e0dcp-1 }, /* leaf 3 */
-    { 0x1.c9bbc54389cd0p+0, 0x1.d4b0e3e205843p-2, 0x1.6b4c00ecaa6a1p-3, -0x1.4b4e9881d2d28p-1, -0x1.f3806c9ed0896p-3, -0x1.ec58d63db904dp-1 }, /* leaf 4 */
-    { 0x1.c62aee66861ccp+0, 0x1.e345c9b47fa65p-2, 0x1.0ed9d703e6502p-3, -0x1.d548d82d8b968p-2, -0x1.3cc0c4a148f30p-2, -0x1.b843c500f8110p-1 }, /* leaf 5 */
-    { 0x1.ea6783f4bde89p+0, 0x1.564e32e60d431p-2, 0x1.72f4d7b9fb70bp-3, -0x1.4c5b3804d0634p-1, 0x1.45e24c710d270p-5, -0x1.b6eff134c15a9p-1 }, /* leaf 6 */
-    { 0x1.6f65972b0de36p+0, 0x1.dae581000050bp-2, 0x1.7ff90811be40dp-2, -0x1.41dbdd0b7b42bp-1, -0x1.8240681474451p-5, -0x1.b7c801d2b538ap-1 }, /* leaf 7 */
-    { 0x1.6951e836415c2p+0, 0x1.d7da8e6664746p-2, 0x1.9857266d52d55p-2, -0x1.55d08fc45121fp-1, -0x1.0e18271c5d7acp-3, -0x1.2c3f3bb424fabp+0 }, /* leaf 8 */
-    { 0x1.59a570a9faf37p+0, 0x1.d064054577489p-2, 0x1.578993ebb72d6p-2, -0x1.6953d668f11bcp-1, -0x1.39e3306b3d5c9p-7, -0x1.f66e8463a1747p-1 }, /* leaf 9 */
-    { 0x1.3b9a19e12e03ap+1, 0x1.e57e033e9d106p-2, 0x1.a4f44a9f6a1bbp-2, -0x1.238e1e015ab57p-2, -0x1.4a6cff17b49a7p-4, -0x1.4b34a2f2331b5p+0 }, /* leaf 10 */
-    { 0x1.7031081261a09p+0, 0x1.7dfce42c28d2fp-2, 0x1.0cb2fb2d444ddp-1, -0x1.72262d2a4fc45p-1, 0x1.2003f4f966ddap-5, -0x1.26fe396abdf07p+0 }, /* leaf 11 */
-    { 0x1.381fa0ae0a7d3p+0, 0x1.8e18c1a9e9d12p-2, 0x1.2b6bd156ef004p-1, -0x1.7613702d9b3bdp-1, -0x1.73fddfb43d14cp-4, -0x1.03f91015fad67p+0 }, /* leaf 12 */
-    { 0x1.2dcc2fa2a7e82p+0, 0x1.b793db68daf9dp-2, 0x1.16c85d94fd917p-1, -0x1.71ee64e1606f9p-1, -0x1.2946d1a165a4ap-3, -0x1.f291cd72093c0p-1 }, /* leaf 13 */
-    { 0x1.314d219f6b498p+0, 0x1.c153b5dd71cd3p-2, 0x1.19014bd323625p-1, -0x1.3e8c7d49bb5c7p-1, -0x1.9a2abff575a83p-3, -0x1.734d31c992f8ep-1 }, /* leaf 14 */
-    { 0x1.1a9f36fa69cf0p+2, 0x1.f75460bb0bc58p-2, -0x1.41ac641242ed7p-1, -0x1.4d85e35e02c8fp-1, -0x1.3d717a352a40ap-4, -0x1.dc54b760728ffp-1 }, /* leaf 15 */
-    { 0x1.516466e326b60p+1, -0x1.e3ca81f2c83e7p-1, 0x1.e69e3e19f2676p-4, 0x1.8139bdde275e9p-1, 0x1.4d42950764565p-4, -0x1.2aad3747b9662p-1 }, /* leaf 16 */
-    { 0x1.d12661cf8599ep+0, 0x1.e7993720439f4p-2, 0x1.8bc9d7bad75bdp-5, 0x1.3571532f20271p-1, -0x1.2b50a1f56b098p-1, -0x1.f961f96c3ee6ep-1 }, /* leaf 17 */
-    { 0x1.e036bb2ad1c3bp+0, 0x1.c543c8f82efc1p-2, 0x1.63bb160381f4ep-5, 0x1.621d57a6171a7p-1, -0x1.05f2b8692031fp-1, -0x1.fee6d905b7bedp-1 }, /* leaf 18 */
-    { 0x1.c28c7ebeb7bd9p+0, 0x1.eb78941183581p-2, 0x1.e1b5ce1e20298p-6, 0x1.5f5370771b30ap-1, -0x1.fe96c195f2c10p-2, -0x1.f3390af0a74bap-1 }, /* leaf 19 */
-    { 0x1.9ebc0ff22cf39p+0, 0x1.ca2ca0345d6f0p-2, 0x1.9a0c0f97bcd0dp-4, 0x1.6a556a6cf5387p-1, -0x1.0adfd1f9bf41fp-2, -0x1.eaa3652417748p-1 }, /* leaf 20 */
-    { 0x1.824944b309253p+0, 0x1.ebe590f6c4d76p-2, 0x1.f9f539a060c36p-4, 0x1.7fe8abc9f1adep-1, -0x1.7f0f7ad9fbbbbp-2, -0x1.efcf4cd59e90cp-1 }, /* leaf 21 */
-    { 0x1.62e3d3af2e645p+0, 0x1.ebaca557a515fp-2, 0x1.1eff02678b01cp-2, 0x1.5e7a62edfd76cp-1, -0x1.d6316a27752ecp-2, -0x1.0addc1106c517p+0 }, /* leaf 22 */
-    { 0x1.22584816eb6d7p+0, 0x1.fc92719959b49p-2, 0x1.76c9d687b7b27p-2, 0x1.50c7ed3470531p-1, -0x1.c65902747fac3p-4, -0x1.6e39aab60e71fp+0 }, /* leaf 23 */
-    { 0x1.3686e605963a0p+0, 0x1.f7b69ff1894bbp-2, 0x1.309bd51016743p-2, 0x1.4d960c9aace18p-1, -0x1.5f7b74b6f0e16p-4, -0x1.7623b9ed7eaecp-1 }, /* leaf 24 */
-    { 0x1.c683a0631d088p-1, 0x1.f698c4b2f343fp-2, 0x1.10adea30032e1p-1, 0x1.412452da3a8edp-1, -0x1.bfb011f431e63p-6, -0x1.391a74af2a689p+0 }, /* leaf 25 */
-    { 0x1.11d7e4324a425p-2, 0x1.8e41d4fd4d8c8p-1, 0x1.27da57b7edbedp-1, 0x1.586398f507c1dp-1, -0x1.c94086947a7d1p-3, -0x1.84f7471e82a38p+0 }, /* leaf 26 */
-    { 0x1.706427b0aa419p-1, 0x1.f9ec803f3c2b5p-2, 0x1.0da5263608597p-1, 0x1.5bd92e394498cp-1, -0x1.53c609614f0e9p-2, -0x1.a22765dd510fcp-1 }, /* leaf 27 */
-    { 0x1.db72ee3ae432ap-2, 0x1.02a984be8c688p-1, 0x1.26a364ca7c91ep-1, 0x1.59e1be9e0317fp-1, -0x1.a71a2fd327c58p-5, -0x1.acd186d45022ap-1 }, /* leaf 28 */
+    { 0x1.b07a4c7198783p+0, 0x1.38c45518ca25ep-4, 0x1.1eba7fe97547cp-2, -0x1.a1d65358fd9e1p-1, 0x1.a47a760d7b27ap-4, -0x1.b786d215b6124p-1 }, /* leaf 0 */
+    { 0x1.e0866825fa69fp+1, -0x1.47cfe8d3bd208p-4, -0x1.a5da748505f37p-4, -0x1.f35696dfda0eep-2, -0x1.94b7bc55a6e53p-3, -0x1.113c43b1a129ep+0 }, /* leaf 1 */
+    { 0x1.d797e4293794fp+0, 0x1.c7c457b6e79a0p-2, 0x1.a9c00f21505cap-4, -0x1.5b8a5e51d46b6p-1, -0x1.adf87b03a7368p-2, -0x1.e3f5bb0a04f45p-1 }, /* leaf 2 */
+    { 0x1.bd49b24f6e488p+0, 0x1.e289ec88eb7afp-2, 0x1.d0df2b2e95516p-5, -0x1.638e70a84d205p-1, -0x1.b51810618583ep-2, -0x1.d5c83d157e0dbp-1 }, /* leaf 3 */
+    { 0x1.c9bbc54389ccdp+0, 0x1.d4b0e3e205843p-2, 0x1.6b4c00ecaa6a0p-3, -0x1.4b4e9881d2d28p-1, -0x1.f3806c9ed088dp-3, -0x1.ec58d63db9052p-1 }, /* leaf 4 */
+    { 0x1.c62aee66861ccp+0, 0x1.e345c9b47fa65p-2, 0x1.0ed9d703e6502p-3, -0x1.d548d82d8b968p-2, -0x1.3cc0c4a148f30p-2, -0x1.b843c500f8113p-1 }, /* leaf 5 */
+    { 0x1.ea6783f4bde8ap+0, 0x1.564e32e60d431p-2, 0x1.72f4d7b9fb70bp-3, -0x1.4c5b3804d0632p-1, 0x1.45e24c710d261p-5, -0x1.b6eff134c15a9p-1 }, /* leaf 6 */
+    { 0x1.6f65972b0de35p+0, 0x1.dae581000050bp-2, 0x1.7ff90811be40fp-2, -0x1.41dbdd0b7b42bp-1, -0x1.8240681474454p-5, -0x1.b7c801d2b538ap-1 }, /* leaf 7 */
+    { 0x1.6951e836415c5p+0, 0x1.d7da8e6664746p-2, 0x1.9857266d52d55p-2, -0x1.55d08fc45121fp-1, -0x1.0e18271c5d7afp-3, -0x1.2c3f3bb424fb1p+0 }, /* leaf 8 */
+    { 0x1.59a570a9faf37p+0, 0x1.d064054577485p-2, 0x1.578993ebb72ccp-2, -0x1.6953d668f11bcp-1, -0x1.39e3306b3d541p-7, -0x1.f66e8463a1746p-1 }, /* leaf 9 */
+    { 0x1.3b9a19e12e03ap+1, 0x1.e57e033e9d106p-2, 0x1.a4f44a9f6a1b8p-2, -0x1.238e1e015ab5bp-2, -0x1.4a6cff17b49a8p-4, -0x1.4b34a2f2331b5p+0 }, /* leaf 10 */
+    { 0x1.7031081261a08p+0, 0x1.7dfce42c28d2ep-2, 0x1.0cb2fb2d444ddp-1, -0x1.72262d2a4fc45p-1, 0x1.2003f4f966dd1p-5, -0x1.26fe396abdf09p+0 }, /* leaf 11 */
+    { 0x1.381fa0ae0a7d3p+0, 0x1.8e18c1a9e9d11p-2, 0x1.2b6bd156ef004p-1, -0x1.7613702d9b3bdp-1, -0x1.73fddfb43d14cp-4, -0x1.03f91015fad67p+0 }, /* leaf 12 */
+    { 0x1.2dcc2fa2a7e85p+0, 0x1.b793db68daf9dp-2, 0x1.16c85d94fd915p-1, -0x1.71ee64e1606f9p-1, -0x1.2946d1a165a4ep-3, -0x1.f291cd72093c0p-1 }, /* leaf 13 */
+    { 0x1.314d219f6b498p+0, 0x1.c153b5dd71cd3p-2, 0x1.19014bd323625p-1, -0x1.3e8c7d49bb5c7p-1, -0x1.9a2abff575a83p-3, -0x1.734d31c992f8fp-1 }, /* leaf 14 */
+    { 0x1.1a9f36fa69ceep+2, 0x1.f75460bb0bc58p-2, -0x1.41ac641242ed5p-1, -0x1.4d85e35e02c8fp-1, -0x1.3d717a352a403p-4, -0x1.dc54b760728ffp-1 }, /* leaf 15 */
+    { 0x1.516466e326b60p+1, -0x1.e3ca81f2c83e7p-1, 0x1.e69e3e19f2678p-4, 0x1.8139bdde275e9p-1, 0x1.4d42950764569p-4, -0x1.2aad3747b9666p-1 }, /* leaf 16 */
+    { 0x1.d12661cf8599bp+0, 0x1.e7993720439f4p-2, 0x1.8bc9d7bad75d4p-5, 0x1.3571532f20271p-1, -0x1.2b50a1f56b095p-1, -0x1.f961f96c3ee6bp-1 }, /* leaf 17 */
+    { 0x1.e036bb2ad1c3bp+0, 0x1.c543c8f82efc1p-2, 0x1.63bb160381f50p-5, 0x1.621d57a6171a7p-1, -0x1.05f2b8692031dp-1, -0x1.fee6d905b7bedp-1 }, /* leaf 18 */
+    { 0x1.c28c7ebeb7bd9p+0, 0x1.eb78941183581p-2, 0x1.e1b5ce1e20298p-6, 0x1.5f5370771b30ap-1, -0x1.fe96c195f2c0fp-2, -0x1.f3390af0a74b4p-1 }, /* leaf 19 */
+    { 0x1.9ebc0ff22cf36p+0, 0x1.ca2ca0345d6f0p-2, 0x1.9a0c0f97bcd16p-4, 0x1.6a556a6cf5388p-1, -0x1.0adfd1f9bf41dp-2, -0x1.eaa3652417748p-1 }, /* leaf 20 */
+    { 0x1.824944b309252p+0, 0x1.ebe590f6c4d76p-2, 0x1.f9f539a060c2fp-4, 0x1.7fe8abc9f1adep-1, -0x1.7f0f7ad9fbbc1p-2, -0x1.efcf4cd59e909p-1 }, /* leaf 21 */
+    { 0x1.62e3d3af2e640p+0, 0x1.ebaca557a5161p-2, 0x1.1eff02678b01fp-2, 0x1.5e7a62edfd76cp-1, -0x1.d6316a27752ecp-2, -0x1.0addc1106c517p+0 }, /* leaf 22 */
+    { 0x1.22584816eb6d7p+0, 0x1.fc92719959b49p-2, 0x1.76c9d687b7b25p-2, 0x1.50c7ed3470532p-1, -0x1.c65902747fac4p-4, -0x1.6e39aab60e71fp+0 }, /* leaf 23 */
+    { 0x1.3686e6059639fp+0, 0x1.f7b69ff1894bbp-2, 0x1.309bd51016740p-2, 0x1.4d960c9aace1bp-1, -0x1.5f7b74b6f0e10p-4, -0x1.7623b9ed7eaecp-1 }, /* leaf 24 */
+    { 0x1.c683a0631d088p-1, 0x1.f698c4b2f343dp-2, 0x1.10adea30032dfp-1, 0x1.412452da3a8edp-1, -0x1.bfb011f431edap-6, -0x1.391a74af2a686p+0 }, /* leaf 25 */
+    { 0x1.11d7e4324a425p-2, 0x1.8e41d4fd4d8c8p-1, 0x1.27da57b7edbedp-1, 0x1.586398f507c1fp-1, -0x1.c94086947a7d1p-3, -0x1.84f7471e82a38p+0 }, /* leaf 26 */
+    { 0x1.706427b0aa414p-1, 0x1.f9ec803f3c2b5p-2, 0x1.0da5263608598p-1, 0x1.5bd92e394498cp-1, -0x1.53c609614f0e9p-2, -0x1.a22765dd510fcp-1 }, /* leaf 27 */
+    { 0x1.db72ee3ae4335p-2, 0x1.02a984be8c688p-1, 0x1.26a364ca7c91cp-1, 0x1.59e1be9e0317fp-1, -0x1.a71a2fd327c74p-5, -0x1.acd186d45022ap-1 }, /* leaf 28 */
 };
 
 /* The training domain: inputs outside it are clamped (and flagged). */

@@ -1,11 +1,11 @@
 /* sr_model_approach_ball.h: the action model of approachBall (action type 2), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * data: soccer_approachBall.lcmlog
  *   747 rows, sha256 010a2ac7aba7d0c8761018ed3e5dffdf71d4a1495655553b1bddbaaa1af94626
- * options: sha256 85231357bf32d92afc549f2be8163a04f5f654acb512eae5411916d18afe59a6
- *   {"action":"approachBall","action_type":2,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":false,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.11224527042781192,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"lead_pose_50cm"}
+ * options: sha256 b232916e24e54d7ac15965986ee9e46d20b677c325c7ba371f48573fd2d37d80
+ *   {"action":"approachBall","action_type":2,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":false,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.11224527042781193,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"lead_pose_50cm"}
  * test MAE 0.0891 s on 249 held-out rows (fit on the other 498); these tables are fit on all 747.
  * tree: 29 leaves, 57 nodes; features (lead_pose_50cm): dist, a_goal, a_at_goal, vtra, vtrag */
 

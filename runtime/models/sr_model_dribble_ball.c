@@ -1,7 +1,7 @@
 /* sr_model_dribble_ball.c: the action model of dribbleBall (action type 3), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * data: soccer_dribbleBall.lcmlog
  *   750 rows, sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed
  * options: sha256 89d6ce9db3ef3293ef78e18561c35e0d0ecd36b47f13c56217c3d74e420aa48c
@@ -62,27 +62,27 @@ static const sr_model_node_t nodes[SR_MODEL_DRIBBLE_BALL_N_NODES] = {
 
 /* Leaf models, M5 smoothing folded in: y = c0 + c1 x0 + c2 x1 + ... */
 static const double coef[SR_MODEL_DRIBBLE_BALL_N_LEAVES][SR_MODEL_DRIBBLE_BALL_N_FEATURES + 1] = {
-    { 0x1.d57eadba5aa54p+0, 0x1.bc010edeafe75p-1, 0x1.c26b5d63268f8p-1, -0x1.673bef1c65ebep+0, -0x1.fa7bfc0b05d34p-2, 0x0.0p+0 }, /* leaf 0 */
-    { 0x1.74c118443e85cp+0, 0x1.04a67c81ebf2ep-1, 0x1.66d6caf3779dbp+0, -0x1.8d1a08c4e35fcp+0, -0x1.02b1d3656a314p-3, 0x0.0p+0 }, /* leaf 1 */
-    { 0x1.59e176ec95740p-1, 0x1.2b91b9e0e476bp+0, 0x1.062b881ed549cp+0, -0x1.e00e33ac7b641p+0, 0x1.d5b056f97b892p-2, 0x0.0p+0 }, /* leaf 2 */
-    { 0x1.fa6ecdaa19114p+0, 0x1.ccaf03ea39219p-1, 0x1.a5b1555a6eb1ap-1, -0x1.4547601164b8cp+0, -0x1.29c282223ededp-2, 0x0.0p+0 }, /* leaf 3 */
-    { 0x1.9c023a9060100p+0, 0x1.f657d31759572p-1, 0x1.5b3f02e6c0d05p-1, -0x1.5414a7bc0c57fp+0, -0x1.fed0a45c3666fp-2, 0x0.0p+0 }, /* leaf 4 */
-    { 0x1.893095c44c754p+0, 0x1.ff82288f044d9p-1, 0x1.59f693a5bc61dp-1, -0x1.4725ce69d0d00p+0, -0x1.e6d53a4dc0ca8p-2, 0x0.0p+0 }, /* leaf 5 */
-    { 0x1.ab900dbad9a70p+0, 0x1.d4d69d1d5cbf8p-1, 0x1.04467a8b6de14p+0, -0x1.41956c1d52749p+0, -0x1.51cec6e8a621bp-2, 0x0.0p+0 }, /* leaf 6 */
-    { 0x1.0ea148d7bfd00p+3, 0x1.542745d14ff9fp-2, -0x1.a1a21ac6eda29p-1, -0x1.1a2c7bd2e433dp+0, -0x1.4902eec34e654p+0, 0x0.0p+0 }, /* leaf 7 */
-    { 0x1.8e4eb8d094960p+0, 0x1.947e67a082e6ap-1, 0x1.32fad6e099f01p+0, -0x1.562d64ee9e995p+0, 0x1.3ab012260dd7bp-3, 0x0.0p+0 }, /* leaf 8 */
-    { 0x1.861f11b5f48f0p-1, 0x1.ce6a088f84403p-1, 0x1.6cb5b5a0fd272p+0, -0x1.4b5acb139b2e6p+0, -0x1.18703299ab051p-1, 0x0.0p+0 }, /* leaf 9 */
-    { 0x1.0dcdf6117fbeep+3, 0x1.ea1d43ad865eap-1, -0x1.4996d0cd12aedp+0, -0x1.3b21a260bbaeep+0, -0x1.4f309db420b03p-4, 0x0.0p+0 }, /* leaf 10 */
-    { 0x1.e5dd90fb8f9f0p+0, 0x1.cf0084833ad0ep-1, 0x1.a09fcd0c528a9p-7, 0x1.641962c7562aap+0, -0x1.09b473614f3a8p+0, 0x0.0p+0 }, /* leaf 11 */
-    { 0x1.96d622d539514p+0, 0x1.f2c2def2e001cp-1, 0x1.95a53767619d0p-4, 0x1.5da0faf74b128p+0, -0x1.59c209a667de7p-2, 0x0.0p+0 }, /* leaf 12 */
-    { 0x1.cdbbab780fe38p+0, 0x1.f63b72ab2f2f7p-1, 0x1.1e4b7a997a0a5p-3, 0x1.5b33a59e58b72p+0, -0x1.803808db28bafp+0, 0x0.0p+0 }, /* leaf 13 */
-    { 0x1.64295c46b0d04p+0, 0x1.f4887863c692bp-1, 0x1.815a748ed473cp-1, 0x1.5595a5529b0cap+0, -0x1.1da1dd5bdaab8p-1, 0x0.0p+0 }, /* leaf 14 */
-    { 0x1.bf5bcd54ec150p-1, 0x1.08d033ff3a88cp+0, 0x1.22b9af76e26e2p+0, 0x1.5f342549cd584p+0, -0x1.8a892e947ba5cp+0, 0x0.0p+0 }, /* leaf 15 */
-    { 0x1.7629ecbfe07f8p-1, 0x1.0afb93c493d4dp+0, 0x1.1884a2e8ae27fp+0, 0x1.2179168979545p+0, -0x1.0056666b8b51fp-1, 0x0.0p+0 }, /* leaf 16 */
+    { 0x1.d57eadba5aa54p+0, 0x1.bc010edeafe70p-1, 0x1.c26b5d63268f7p-1, -0x1.673bef1c65ec0p+0, -0x1.fa7bfc0b05d35p-2, 0x0.0p+0 }, /* leaf 0 */
+    { 0x1.74c118443e858p+0, 0x1.04a67c81ebf2ep-1, 0x1.66d6caf3779ddp+0, -0x1.8d1a08c4e35fcp+0, -0x1.02b1d3656a316p-3, 0x0.0p+0 }, /* leaf 1 */
+    { 0x1.59e176ec95740p-1, 0x1.2b91b9e0e476bp+0, 0x1.062b881ed549cp+0, -0x1.e00e33ac7b641p+0, 0x1.d5b056f97b893p-2, 0x0.0p+0 }, /* leaf 2 */
+    { 0x1.fa6ecdaa19114p+0, 0x1.ccaf03ea3921ap-1, 0x1.a5b1555a6eb1ap-1, -0x1.4547601164b8cp+0, -0x1.29c282223ede6p-2, 0x0.0p+0 }, /* leaf 3 */
+    { 0x1.9c023a9060100p+0, 0x1.f657d31759572p-1, 0x1.5b3f02e6c0d05p-1, -0x1.5414a7bc0c57fp+0, -0x1.fed0a45c3666dp-2, 0x0.0p+0 }, /* leaf 4 */
+    { 0x1.893095c44c750p+0, 0x1.ff82288f044dbp-1, 0x1.59f693a5bc61dp-1, -0x1.4725ce69d0cffp+0, -0x1.e6d53a4dc0c8ep-2, 0x0.0p+0 }, /* leaf 5 */
+    { 0x1.ab900dbad9a6cp+0, 0x1.d4d69d1d5cbf8p-1, 0x1.04467a8b6de14p+0, -0x1.41956c1d52749p+0, -0x1.51cec6e8a6220p-2, 0x0.0p+0 }, /* leaf 6 */
+    { 0x1.0ea148d7bfd00p+3, 0x1.542745d14ff94p-2, -0x1.a1a21ac6eda29p-1, -0x1.1a2c7bd2e433fp+0, -0x1.4902eec34e654p+0, 0x0.0p+0 }, /* leaf 7 */
+    { 0x1.8e4eb8d094958p+0, 0x1.947e67a082e6ap-1, 0x1.32fad6e099f03p+0, -0x1.562d64ee9e995p+0, 0x1.3ab012260dd83p-3, 0x0.0p+0 }, /* leaf 8 */
+    { 0x1.861f11b5f48f0p-1, 0x1.ce6a088f84401p-1, 0x1.6cb5b5a0fd272p+0, -0x1.4b5acb139b2e7p+0, -0x1.18703299ab051p-1, 0x0.0p+0 }, /* leaf 9 */
+    { 0x1.0dcdf6117fbedp+3, 0x1.ea1d43ad865eap-1, -0x1.4996d0cd12aecp+0, -0x1.3b21a260bbaeep+0, -0x1.4f309db420b00p-4, 0x0.0p+0 }, /* leaf 10 */
+    { 0x1.e5dd90fb8f9f0p+0, 0x1.cf0084833ad11p-1, 0x1.a09fcd0c5297cp-7, 0x1.641962c7562a8p+0, -0x1.09b473614f3a0p+0, 0x0.0p+0 }, /* leaf 11 */
+    { 0x1.96d622d539514p+0, 0x1.f2c2def2e001fp-1, 0x1.95a53767619f9p-4, 0x1.5da0faf74b127p+0, -0x1.59c209a667eb6p-2, 0x0.0p+0 }, /* leaf 12 */
+    { 0x1.cdbbab780fe38p+0, 0x1.f63b72ab2f2f7p-1, 0x1.1e4b7a997a09bp-3, 0x1.5b33a59e58b71p+0, -0x1.803808db28bb4p+0, 0x0.0p+0 }, /* leaf 13 */
+    { 0x1.64295c46b0d04p+0, 0x1.f4887863c6928p-1, 0x1.815a748ed473bp-1, 0x1.5595a5529b0cbp+0, -0x1.1da1dd5bdaab2p-1, 0x0.0p+0 }, /* leaf 14 */
+    { 0x1.bf5bcd54ec158p-1, 0x1.08d033ff3a88bp+0, 0x1.22b9af76e26e0p+0, 0x1.5f342549cd584p+0, -0x1.8a892e947ba5bp+0, 0x0.0p+0 }, /* leaf 15 */
+    { 0x1.7629ecbfe07f0p-1, 0x1.0afb93c493d4dp+0, 0x1.1884a2e8ae281p+0, 0x1.2179168979545p+0, -0x1.0056666b8b51bp-1, 0x0.0p+0 }, /* leaf 16 */
     { 0x1.3d48cb6d7830cp+0, 0x1.04c39bce17a24p+0, 0x1.010aebe05add4p+0, 0x1.13198c44e9489p+0, -0x1.81b1b0e04c1fap-2, 0x0.0p+0 }, /* leaf 17 */
-    { 0x1.595b9314a68b0p+0, 0x1.f33c54067244ep-1, 0x1.9be7b0ce93d4cp-1, 0x1.4fa8fbd00ed61p+0, -0x1.1aeac945f02d3p-1, 0x0.0p+0 }, /* leaf 18 */
-    { 0x1.03eea23409df0p-1, 0x1.feded533ee8bfp-1, 0x1.22eb039cfc4f2p+0, 0x1.4f14c81106b14p+0, -0x1.4c0af9c65997fp-2, 0x0.0p+0 }, /* leaf 19 */
-    { -0x1.2c38423999c20p+0, 0x1.cc28e731e4e32p-1, 0x1.eb8b97996a06ep+0, 0x1.2e1e82c715089p+0, -0x1.78d31e1a34f3fp-1, 0x0.0p+0 }, /* leaf 20 */
+    { 0x1.595b9314a68b8p+0, 0x1.f33c54067244ep-1, 0x1.9be7b0ce93d4dp-1, 0x1.4fa8fbd00ed60p+0, -0x1.1aeac945f02dcp-1, 0x0.0p+0 }, /* leaf 18 */
+    { 0x1.03eea23409df0p-1, 0x1.feded533ee8bfp-1, 0x1.22eb039cfc4f2p+0, 0x1.4f14c81106b14p+0, -0x1.4c0af9c659980p-2, 0x0.0p+0 }, /* leaf 19 */
+    { -0x1.2c38423999c20p+0, 0x1.cc28e731e4e32p-1, 0x1.eb8b97996a06fp+0, 0x1.2e1e82c715089p+0, -0x1.78d31e1a34f2ap-1, 0x0.0p+0 }, /* leaf 20 */
 };
 
 /* The training domain: inputs outside it are clamped (and flagged). */

@@ -1,7 +1,7 @@
 /* sr_model_dribble_ball.h: the action model of dribbleBall (action type 3), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * data: soccer_dribbleBall.lcmlog
  *   750 rows, sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed
  * options: sha256 89d6ce9db3ef3293ef78e18561c35e0d0ecd36b47f13c56217c3d74e420aa48c

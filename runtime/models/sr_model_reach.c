@@ -1,11 +1,11 @@
 /* sr_model_reach.c: the action model of reach (action type 4), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * data: arm_reach.lcmlog
  *   1101 rows, sha256 480909784400d1e2bca7014ceaef8fb07db58d851fd5c6d74a114da95b228b4e
- * options: sha256 d3208479d3d4abba3716b86b5c68f35ab9cf0db41df9ea151575fbfc6047d0f4
- *   {"action":"reach","action_type":4,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":true,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.013801305430623098,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["reach"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"reach"}
+ * options: sha256 f0d846aa561ca30ce7bfe6147ee85a36b2e99461eb8828366430414e63154d21
+ *   {"action":"reach","action_type":4,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":true,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.01380130543062354,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["reach"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"reach"}
  * test MAE 0.0152 s on 367 held-out rows (fit on the other 734); these tables are fit on all 1101.
  * tree: 25 leaves, 49 nodes; features (reach): d_pan, d_tilt, u0_pan, u0_tilt, u1_pan, u1_tilt, d_max */
 
@@ -44,7 +44,7 @@ static const sr_model_node_t nodes[SR_MODEL_REACH_N_NODES] = {
     { 4, 25, 34, -1, 0x1.31bfa8d8cfbdcp-1 }, /* 24: u1_pan <= 0.5971653713858092, 320 rows */
     { 0, 26, 27, -1, 0x1.ac1f7d598817cp-3 }, /* 25: d_pan <= 0.20904443673590467, 283 rows */
     { -1, -1, -1, 11, 0x0p+0 }, /* 26: leaf 11, 24 rows */
-    { 6, 28, 29, -1, 0x1.361e5f25565b3p-2 }, /* 27: d_max <= 0.30285023370160075, 259 rows */
+    { 0, 28, 29, -1, 0x1.361e5f25565b3p-2 }, /* 27: d_pan <= 0.30285023370160075, 259 rows */
     { -1, -1, -1, 12, 0x0p+0 }, /* 28: leaf 12, 93 rows */
     { 4, 30, 33, -1, 0x1.95bbd9914598cp-3 }, /* 29: u1_pan <= 0.1981122014482931, 166 rows */
     { 2, 31, 32, -1, -0x1.f7e9a99b5967ap-5 }, /* 30: u0_pan <= -0.061512786162706015, 144 rows */
@@ -70,31 +70,31 @@ static const sr_model_node_t nodes[SR_MODEL_REACH_N_NODES] = {
 
 /* Leaf models, M5 smoothing folded in: y = c0 + c1 x0 + c2 x1 + ... */
 static const double coef[SR_MODEL_REACH_N_LEAVES][SR_MODEL_REACH_N_FEATURES + 1] = {
-    { 0x1.0d52427b08e83p-3, 0x1.cdb1a8bdedbefp-2, 0x1.e5f0068c9dad2p+3, -0x1.24ac43d46367cp-4, -0x1.dd5d2783f6712p-4, -0x1.0a1d245756d79p-5, -0x1.8363b83369b0fp-4, -0x1.b388e83c712d3p+3 }, /* leaf 0 */
-    { 0x1.f191f79704c7fp-4, 0x1.52781f945be56p+0, 0x1.1068e467d00f5p-3, -0x1.16491c20c0829p-2, -0x1.e1629529d7539p-6, -0x1.4c24425ebe7ebp-3, -0x1.f632b2f2bc7fep-7, 0x1.ba6a5a45a2ee0p-2 }, /* leaf 1 */
-    { 0x1.4e09ba925cf18p-3, 0x1.55815b75c2df4p-1, 0x1.2b1064a121a06p-5, -0x1.32eced0cfb6adp-2, -0x1.689c9fda6581fp-7, -0x1.d50abe144b383p-4, -0x1.cff3a18c9b604p-7, 0x1.587310bcef876p-1 }, /* leaf 2 */
-    { 0x1.0d41b17d3b068p-3, -0x1.4f4284cf293dfp-2, 0x1.6e3c991b89ffep-3, -0x1.d3d0c742bfebep-4, -0x1.76f360d515bf5p-6, -0x1.0719f7f60efc9p-4, -0x1.32f9fa54710dap-3, 0x1.c1719a3e5c6adp+0 }, /* leaf 3 */
-    { 0x1.8a7cce7759ed3p-3, 0x1.deee70709fa5ep-8, 0x1.c91c8f158030fp-1, -0x1.14f8cce142d7dp-9, -0x1.8e664b2fc61c6p-3, -0x1.20dd11a4703aap-7, -0x1.70ef8360d37c6p-3, 0x1.2ba531a442f48p-2 }, /* leaf 4 */
-    { 0x1.0242df997124dp-2, 0x1.eb79786ce63f1p-8, 0x1.e76ed2ad294bap-2, -0x1.d93089563a15bp-10, -0x1.0bf8a7ea9c8efp-2, -0x1.232bf1ff43b4ep-8, -0x1.8d0b6e35502acp-3, 0x1.bcba33b080227p-2 }, /* leaf 5 */
-    { 0x1.1a9f76638b94cp-2, -0x1.881d7517d497bp-14, 0x1.c5e240e57e9f4p-2, -0x1.e8db8d76d86eep-12, -0x1.ead75c926e31cp-3, 0x1.9e99cfda0a48ep-10, -0x1.99259e7d9e5bap-3, 0x1.9b2da1e7ea13fp-2 }, /* leaf 6 */
-    { 0x1.0b679e340416dp-2, -0x1.d6e16fceb081fp-7, 0x1.d04251959a19ap-2, -0x1.3ab079b7085efp-8, -0x1.74642a3f0697dp-3, -0x1.03e1020148021p-7, -0x1.780df6a83424cp-3, 0x1.a58db2980c5d8p-2 }, /* leaf 7 */
-    { 0x1.741d8afd4c5c9p-3, 0x1.4770bb669bd7cp-3, -0x1.0992066697b63p-1, -0x1.06b99aa5aa6f8p-5, -0x1.52a8d391b5e0dp-3, -0x1.89e1148bf95c9p-6, -0x1.0a54dab8500b0p-5, 0x1.584b6f3524f97p+0 }, /* leaf 8 */
-    { 0x1.46306a6175aefp-3, 0x1.17000d9d2dcb7p-2, -0x1.704a5781405f3p+2, -0x1.aa168fa3fd62ap-6, -0x1.4d28a9fab19eep-6, -0x1.31856a9b80022p-6, -0x1.e633fa5b628d6p-4, 0x1.a3749205e06d8p+2 }, /* leaf 9 */
-    { 0x1.82bbb5d6ac8e4p-3, 0x1.79eeedd623544p-6, -0x1.d67299bcc254dp+0, 0x1.bebe480efc950p-9, -0x1.de4ad45cf83c7p-5, -0x1.49d5e026c27d0p-8, -0x1.71f2ae5fa4652p-3, 0x1.58d500c546d00p+1 }, /* leaf 10 */
-    { 0x1.87b08995f5b7ap-4, 0x1.a1340f78fc9b6p-1, -0x1.44bdc9d68cf84p-6, -0x1.0f167467c91e4p-3, -0x1.96b3d47c5404cp-8, -0x1.62ef472152992p-3, -0x1.33d2ed9f36ec7p-7, 0x1.d094a48beb07bp-1 }, /* leaf 11 */
-    { 0x1.f6f2128cdeb8ap-3, 0x1.cc310430f651bp-1, 0x1.3f694f39d619bp-7, -0x1.9b8abf221d2f4p-3, -0x1.881bd16677f49p-8, -0x1.6e1ef141e790ap-3, -0x1.5509bb7c01462p-9, 0x1.9731d647a82b6p-5 }, /* leaf 12 */
-    { 0x1.1d6be4f1e4d96p-2, 0x1.b138879b0d339p-2, -0x1.81f0b28029478p-12, -0x1.ed5112c1ce24ap-3, -0x1.1313f56873c67p-10, -0x1.e63570141d8c5p-3, 0x1.698ffb748582dp-11, 0x1.aa9c2c50b1571p-2 }, /* leaf 13 */
-    { 0x1.1c5a446529758p-2, 0x1.b067819ea52dfp-2, 0x1.f5df2bab08fdap-10, -0x1.a51092349db2fp-3, -0x1.080e10734be76p-13, -0x1.b3fa06753161dp-3, 0x1.1b9ecabec6b11p-9, 0x1.a9cb265574788p-2 }, /* leaf 14 */
-    { 0x1.150d69cef1b4ep-2, 0x1.adcace86f95cfp-2, 0x1.a435accf60a70p-7, -0x1.a06f63f5ea86fp-3, -0x1.d7063b62f4878p-8, -0x1.6151dc71e8d6bp-3, -0x1.82824572e048dp-9, 0x1.a72e733b817dfp-2 }, /* leaf 15 */
-    { 0x1.bf499333a14cfp-3, -0x1.564744d4b178ep-2, 0x1.b77908a81ef58p-3, -0x1.d3b0978f76f62p-3, -0x1.2419f2308bd61p-9, -0x1.bd16b62c95a22p-5, -0x1.af26df92e715fp-6, 0x1.15f3f94852295p+0 }, /* leaf 16 */
-    { 0x1.bcbc64a74705cp-3, 0x1.787d4c1d2f80ap+0, 0x1.708568beed5b6p-4, -0x1.2bef896c00aa2p-4, -0x1.5efc3f875c434p-6, -0x1.2a189cb58b54ap-3, -0x1.7a49a7e16f5e5p-6, -0x1.4de9a89a5b328p-1 }, /* leaf 17 */
-    { 0x1.52586f80646bdp-2, 0x1.09946fb1c3522p+3, 0x1.f7c504ecf3efdp-4, -0x1.056f4b3410a2dp-3, -0x1.277bd18f1e77ap-4, -0x1.4b76c7c78fc36p-5, -0x1.7b15088226af6p-4, -0x1.e762f58a406a1p+2 }, /* leaf 18 */
-    { 0x1.1f45eb3308294p-2, 0x1.4104febacf3e5p-7, 0x1.af77e80efa027p-4, -0x1.a6e03654c5f57p-6, -0x1.a20d1cf1b6d64p-3, -0x1.6f25d4bfd47dap-7, -0x1.a865fce13d106p-3, 0x1.738e0ba3c125fp-1 }, /* leaf 19 */
-    { 0x1.217ab910c0816p-2, 0x1.b04a25455803ap-5, 0x1.2cca23b9e9bdfp-5, -0x1.b4c14505fd3a4p-3, -0x1.fa9865b04f6cfp-6, -0x1.5f8e2d967bc27p-3, -0x1.8c6432cf91fe5p-5, 0x1.7ec7d6dd06121p-1 }, /* leaf 20 */
-    { 0x1.2a2c2b8f891cfp-2, 0x1.36db48e257cbcp-5, 0x1.adbfbc53fa471p-2, -0x1.2ef3d88b320cdp-6, -0x1.445e7f4773f03p-3, 0x1.b4d62a8ac591cp-10, -0x1.954e52715e205p-3, 0x1.88576a2efa592p-2 }, /* leaf 21 */
-    { 0x1.174522ebc959bp-2, 0x1.984ed6af99708p-7, 0x1.5b7e693791602p-1, -0x1.3b77a789dd45fp-7, -0x1.8d5f135d2b122p-3, -0x1.3108e96445048p-7, -0x1.9b11f86968a1ep-3, 0x1.6200008a4504ep-3 }, /* leaf 22 */
-    { 0x1.10881f141c495p-2, 0x1.1d029e12b427fp-2, 0x1.a52830e4958c1p-3, -0x1.f0383d3cc792fp-5, -0x1.639ea54a780fdp-4, -0x1.943c374950455p-5, -0x1.8c5f3b905ead6p-6, 0x1.6bd74b85acb58p-2 }, /* leaf 23 */
-    { 0x1.191f9ab864403p-2, 0x1.2707550aa8503p-1, 0x1.2c5e7fa6d5b80p-4, -0x1.018316a21cf8fp-3, -0x1.0f86104017bfcp-9, -0x1.11f03ee3a1fd3p-3, -0x1.ef9f735091e4ap-6, 0x1.51405fc9c1e61p-3 }, /* leaf 24 */
+    { 0x1.0d52427b08e71p-3, 0x1.cdb1a8bdedbbdp-2, 0x1.e5f0068c9daadp+3, -0x1.24ac43d463671p-4, -0x1.dd5d2783f671dp-4, -0x1.0a1d245756d6ep-5, -0x1.8363b83369b08p-4, -0x1.b388e83c712abp+3 }, /* leaf 0 */
+    { 0x1.f191f79704c7fp-4, 0x1.52781f945be3ep+0, 0x1.1068e467d00f1p-3, -0x1.16491c20c0829p-2, -0x1.e1629529d753cp-6, -0x1.4c24425ebe7ebp-3, -0x1.f632b2f2bc7eep-7, 0x1.ba6a5a45a2f41p-2 }, /* leaf 1 */
+    { 0x1.4e09ba925cf15p-3, 0x1.55815b75c2ddap-1, 0x1.2b1064a121a07p-5, -0x1.32eced0cfb6adp-2, -0x1.689c9fda65823p-7, -0x1.d50abe144b381p-4, -0x1.cff3a18c9b5fbp-7, 0x1.587310bcef891p-1 }, /* leaf 2 */
+    { 0x1.0d41b17d3b067p-3, -0x1.4f4284cf293ddp-2, 0x1.6e3c991b89fffp-3, -0x1.d3d0c742bfebdp-4, -0x1.76f360d515becp-6, -0x1.0719f7f60efccp-4, -0x1.32f9fa54710dap-3, 0x1.c1719a3e5c6adp+0 }, /* leaf 3 */
+    { 0x1.8a7cce7759ed1p-3, 0x1.deee70709f92fp-8, 0x1.c91c8f15802cep-1, -0x1.14f8cce142d84p-9, -0x1.8e664b2fc61c6p-3, -0x1.20dd11a4703b5p-7, -0x1.70ef8360d37c6p-3, 0x1.2ba531a442fd3p-2 }, /* leaf 4 */
+    { 0x1.0242df997124dp-2, 0x1.eb79786ce635fp-8, 0x1.e76ed2ad2eefdp-2, -0x1.d93089563a169p-10, -0x1.0bf8a7ea9c8efp-2, -0x1.232bf1ff43b4bp-8, -0x1.8d0b6e35502afp-3, 0x1.bcba33b07a7e5p-2 }, /* leaf 5 */
+    { 0x1.1a9f76638b94cp-2, -0x1.881d7517d6f38p-14, 0x1.c5e240e5e67dcp-2, -0x1.e8db8d76d870fp-12, -0x1.ead75c926e31cp-3, 0x1.9e99cfda0a43ap-10, -0x1.99259e7d9e5b7p-3, 0x1.9b2da1e782354p-2 }, /* leaf 6 */
+    { 0x1.0b679e340416dp-2, -0x1.d6e16fceb086ep-7, 0x1.d04251959a146p-2, -0x1.3ab079b7085f2p-8, -0x1.74642a3f0697dp-3, -0x1.03e102014802dp-7, -0x1.780df6a83424bp-3, 0x1.a58db2980c629p-2 }, /* leaf 7 */
+    { 0x1.741d8afd4c5c7p-3, 0x1.4770bb669bd7cp-3, -0x1.0992066697b60p-1, -0x1.06b99aa5aa6f8p-5, -0x1.52a8d391b5e0dp-3, -0x1.89e1148bf95c5p-6, -0x1.0a54dab8500b2p-5, 0x1.584b6f3524f96p+0 }, /* leaf 8 */
+    { 0x1.46306a61758acp-3, 0x1.17000d9d2d77cp-2, -0x1.704a5781413c0p+2, -0x1.aa168fa403db8p-6, -0x1.4d28a9fab151cp-6, -0x1.31856a9b7f3abp-6, -0x1.e633fa5b6298bp-4, 0x1.a3749205e14c5p+2 }, /* leaf 9 */
+    { 0x1.82bbb5d6ac8e7p-3, 0x1.79eeedd62366ep-6, -0x1.d67299bcc23d5p+0, 0x1.bebe480efc864p-9, -0x1.de4ad45cf83cbp-5, -0x1.49d5e026c285dp-8, -0x1.71f2ae5fa4652p-3, 0x1.58d500c546c43p+1 }, /* leaf 10 */
+    { 0x1.87b08995f5b7bp-4, 0x1.a1340f78fc9cdp-1, -0x1.44bdc9d68cf69p-6, -0x1.0f167467c91e4p-3, -0x1.96b3d47c5405cp-8, -0x1.62ef472152998p-3, -0x1.33d2ed9f36ec8p-7, 0x1.d094a48beb067p-1 }, /* leaf 11 */
+    { 0x1.f6f2128cdeb8dp-3, 0x1.cc310430f65bdp-1, 0x1.3f694f39d61b7p-7, -0x1.9b8abf221d2f4p-3, -0x1.881bd16677f3bp-8, -0x1.6e1ef141e790fp-3, -0x1.5509bb7c01391p-9, 0x1.9731d647a789ep-5 }, /* leaf 12 */
+    { 0x1.1d6be4f1e4d96p-2, 0x1.b138879b6f046p-2, -0x1.81f0b28029344p-12, -0x1.ed5112c1ce24ap-3, -0x1.1313f56873c62p-10, -0x1.e63570141d8c8p-3, 0x1.698ffb748590dp-11, 0x1.aa9c2c504f868p-2 }, /* leaf 13 */
+    { 0x1.1c5a446529756p-2, 0x1.b067819ea5357p-2, 0x1.f5df2bab09000p-10, -0x1.a51092349db2fp-3, -0x1.080e10734be43p-13, -0x1.b3fa067531626p-3, 0x1.1b9ecabec6b53p-9, 0x1.a9cb265574713p-2 }, /* leaf 14 */
+    { 0x1.150d69cef1b4ep-2, 0x1.adcace86f9646p-2, 0x1.a435accf60a69p-7, -0x1.a06f63f5ea86fp-3, -0x1.d7063b62f4892p-8, -0x1.6151dc71e8d6ep-3, -0x1.82824572e044fp-9, 0x1.a72e733b81768p-2 }, /* leaf 15 */
+    { 0x1.bf499333a14cdp-3, -0x1.564744d4b181fp-2, 0x1.b77908a81ef55p-3, -0x1.d3b0978f76f66p-3, -0x1.2419f2308bd5fp-9, -0x1.bd16b62c95a2ep-5, -0x1.af26df92e7169p-6, 0x1.15f3f948522b8p+0 }, /* leaf 16 */
+    { 0x1.bcbc64a747059p-3, 0x1.787d4c1d2f427p+0, 0x1.708568beed59ep-4, -0x1.2bef896c00aa0p-4, -0x1.5efc3f875c449p-6, -0x1.2a189cb58b54ap-3, -0x1.7a49a7e16f5e6p-6, -0x1.4de9a89a5ab5fp-1 }, /* leaf 17 */
+    { 0x1.52586f80646bap-2, 0x1.09946fb1c3499p+3, 0x1.f7c504ecf3ed4p-4, -0x1.056f4b3410a2dp-3, -0x1.277bd18f1e780p-4, -0x1.4b76c7c78fc32p-5, -0x1.7b15088226afap-4, -0x1.e762f58a4058cp+2 }, /* leaf 18 */
+    { 0x1.1f45eb3308293p-2, 0x1.4104febacf2a2p-7, 0x1.af77e80ef9dd9p-4, -0x1.a6e03654c5f5dp-6, -0x1.a20d1cf1b6d69p-3, -0x1.6f25d4bfd4877p-7, -0x1.a865fce13d106p-3, 0x1.738e0ba3c12adp-1 }, /* leaf 19 */
+    { 0x1.217ab910c0816p-2, 0x1.b04a25455803dp-5, 0x1.2cca23b9e9bdep-5, -0x1.b4c14505fd3a2p-3, -0x1.fa9865b04f6d1p-6, -0x1.5f8e2d967bc25p-3, -0x1.8c6432cf91febp-5, 0x1.7ec7d6dd06121p-1 }, /* leaf 20 */
+    { 0x1.2a2c2b8f891cfp-2, 0x1.36db48e257caap-5, 0x1.adbfbc53fa46fp-2, -0x1.2ef3d88b320ccp-6, -0x1.445e7f4773f04p-3, 0x1.b4d62a8ac5865p-10, -0x1.954e52715e206p-3, 0x1.88576a2efa595p-2 }, /* leaf 21 */
+    { 0x1.174522ebc959bp-2, 0x1.984ed6af99725p-7, 0x1.5b7e693791603p-1, -0x1.3b77a789dd462p-7, -0x1.8d5f135d2b122p-3, -0x1.3108e9644504fp-7, -0x1.9b11f86968a1dp-3, 0x1.6200008a4504ap-3 }, /* leaf 22 */
+    { 0x1.10881f141c496p-2, 0x1.1d029e12b4281p-2, 0x1.a52830e4958d3p-3, -0x1.f0383d3cc792dp-5, -0x1.639ea54a780f9p-4, -0x1.943c374950456p-5, -0x1.8c5f3b905ead3p-6, 0x1.6bd74b85acb4dp-2 }, /* leaf 23 */
+    { 0x1.191f9ab864403p-2, 0x1.2707550aa8503p-1, 0x1.2c5e7fa6d5b86p-4, -0x1.018316a21cf8fp-3, -0x1.0f86104017c04p-9, -0x1.11f03ee3a1fd3p-3, -0x1.ef9f735091e4ap-6, 0x1.51405fc9c1e5ep-3 }, /* leaf 24 */
 };
 
 /* The training domain: inputs outside it are clamped (and flagged). */

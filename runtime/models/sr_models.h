@@ -1,7 +1,7 @@
 /* sr_models.h: every generated action model, for sr_model_registry_init.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * approachBall (type 2): data sha256 010a2ac7aba7d0c8761018ed3e5dffdf71d4a1495655553b1bddbaaa1af94626
  * dribbleBall (type 3): data sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed
  * reach (type 4): data sha256 480909784400d1e2bca7014ceaef8fb07db58d851fd5c6d74a114da95b228b4e */
