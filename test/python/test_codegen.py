@@ -54,7 +54,7 @@ def compile_lib(tmp_path, files, opt, name="libgen.so"):
     codegen.write(files, gen)
     out = tmp_path / name
     cmd = ["cc", *CFLAGS, *opt.split(), "-shared", f"-I{ROOT / 'runtime' / 'include'}",
-           f"-I{gen}", *C_SOURCES, *sorted(str(gen / f) for f in files if f.endswith(".c")),
+           f"-I{ROOT / 'runtime' / 'internal'}", f"-I{gen}", *C_SOURCES, *sorted(str(gen / f) for f in files if f.endswith(".c")),
            "-o", str(out), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
@@ -135,7 +135,8 @@ def test_abi_in_generator_equals_runtime_header():
 def test_abi_mismatch_fails_the_build(tmp_path):
     files = codegen.generate([golden_model()], abi=codegen.MODEL_ABI + 1)
     codegen.write(files, tmp_path)
-    r = subprocess.run(["cc", *CFLAGS, f"-I{ROOT / 'runtime' / 'include'}", f"-I{tmp_path}",
+    r = subprocess.run(["cc", *CFLAGS, f"-I{ROOT / 'runtime' / 'include'}",
+                        f"-I{ROOT / 'runtime' / 'internal'}", f"-I{tmp_path}",
                         "-c", str(tmp_path / "sr_model_dribble_ball.c"), "-o",
                         str(tmp_path / "x.o")], capture_output=True, text=True)
     assert r.returncode != 0

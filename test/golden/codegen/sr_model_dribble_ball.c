@@ -1,11 +1,11 @@
 /* sr_model_dribble_ball.c: the action model of dribbleBall (action type 3), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * data: golden rows of test/python/test_codegen.py
  *   120 rows, sha256 c112d21617180131e7c8fbdd8cb308807502576bb98c493a4bc85d1d0feb7fc1
- * options: sha256 1273004b6b5d032ca5ad0dd08e6ee32d407edb04be85efbebc29f40a833b6be7
- *   {"action":"dribbleBall","action_type":3,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":10,"n_thresholds":64,"prune":true,"smoothing":15.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.38150898357116564,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"pose_to_pose"}
+ * options: sha256 124b97c839e78880fd7e60b31485c06a81af2f15f5f3833353e9083b4815deb0
+ *   {"action":"dribbleBall","action_type":3,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":10,"n_thresholds":64,"prune":true,"smoothing":15.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.3815089835711656,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"pose_to_pose"}
  * test MAE 0.3207 s on 40 held-out rows (fit on the other 80); these tables are fit on all 120.
  * tree: 6 leaves, 11 nodes; features (pose_to_pose): dist, a_goal, a_at_goal, vtra, vtrag */
 
@@ -32,12 +32,12 @@ static const sr_model_node_t nodes[SR_MODEL_DRIBBLE_BALL_N_NODES] = {
 
 /* Leaf models, M5 smoothing folded in: y = c0 + c1 x0 + c2 x1 + ... */
 static const double coef[SR_MODEL_DRIBBLE_BALL_N_LEAVES][SR_MODEL_DRIBBLE_BALL_N_FEATURES + 1] = {
-    { -0x1.59303ba6952cdp-6, 0x1.af1ef89b573aep-1, -0x1.9a83b6f1172f7p-4, -0x1.ee3160ee01b52p-7, 0x1.09df44dfde2cep-1, 0x1.fc638c1f8b19ep+0 }, /* leaf 0 */
-    { -0x1.286c5242f8b97p-2, 0x1.01f3f1da68174p+0, 0x1.c11089acb6accp-5, -0x1.367f63619e8c4p-6, -0x1.4fb78e768b416p-2, 0x1.bae68d4b5b85ap-3 }, /* leaf 1 */
-    { 0x1.51324cd6d96f5p-7, 0x1.73f587020d175p-1, 0x1.9b490f5accd3fp-6, -0x1.a04705b25a01ep-5, 0x1.21afe7ad1cebap-2, 0x1.1094d2a2fde88p+0 }, /* leaf 2 */
-    { -0x1.72b12c6f85c62p-3, 0x1.74cfc4ca68cdap-1, 0x1.9b8872d7ba93cp-5, -0x1.57bb97233dcc2p-6, 0x1.9159e2c07b9e0p-4, 0x1.cd5a41bbd8875p+0 }, /* leaf 3 */
-    { 0x1.5ec5eee55b784p+0, 0x1.6a552b8a2a94ap-1, -0x1.abf117ace5baep-5, 0x1.00341d3293aa8p-5, 0x1.a7aaec0a7155fp-4, 0x1.710ada04b97dbp-4 }, /* leaf 4 */
-    { 0x1.cc8b0c73e8f3cp+0, 0x1.65fbf4687ab93p-1, 0x1.0bfbe58af5fc8p-4, -0x1.575f21ab205ffp-4, -0x1.0ae1855091ecdp-2, -0x1.441e04fa4d313p-1 }, /* leaf 5 */
+    { -0x1.59303ba6952e5p-6, 0x1.af1ef89b573aep-1, -0x1.9a83b6f1172fap-4, -0x1.ee3160ee01b4ap-7, 0x1.09df44dfde2cdp-1, 0x1.fc638c1f8b19bp+0 }, /* leaf 0 */
+    { -0x1.286c5242f8b9dp-2, 0x1.01f3f1da68175p+0, 0x1.c11089acb6acdp-5, -0x1.367f63619e8c3p-6, -0x1.4fb78e768b419p-2, 0x1.bae68d4b5b84ap-3 }, /* leaf 1 */
+    { 0x1.51324cd6d9631p-7, 0x1.73f587020d176p-1, 0x1.9b490f5accd42p-6, -0x1.a04705b25a020p-5, 0x1.21afe7ad1ceb7p-2, 0x1.1094d2a2fde89p+0 }, /* leaf 2 */
+    { -0x1.72b12c6f85c79p-3, 0x1.74cfc4ca68cdcp-1, 0x1.9b8872d7ba93cp-5, -0x1.57bb97233dcc0p-6, 0x1.9159e2c07b9d6p-4, 0x1.cd5a41bbd8877p+0 }, /* leaf 3 */
+    { 0x1.5ec5eee55b783p+0, 0x1.6a552b8a2a94bp-1, -0x1.abf117ace5bb0p-5, 0x1.00341d3293aa9p-5, 0x1.a7aaec0a7155ap-4, 0x1.710ada04b97bdp-4 }, /* leaf 4 */
+    { 0x1.cc8b0c73e8f3bp+0, 0x1.65fbf4687ab93p-1, 0x1.0bfbe58af5fc6p-4, -0x1.575f21ab20600p-4, -0x1.0ae1855091ed0p-2, -0x1.441e04fa4d31ap-1 }, /* leaf 5 */
 };
 
 /* The training domain: inputs outside it are clamped (and flagged). */

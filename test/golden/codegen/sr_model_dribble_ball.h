@@ -1,11 +1,11 @@
 /* sr_model_dribble_ball.h: the action model of dribbleBall (action type 3), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * data: golden rows of test/python/test_codegen.py
  *   120 rows, sha256 c112d21617180131e7c8fbdd8cb308807502576bb98c493a4bc85d1d0feb7fc1
- * options: sha256 1273004b6b5d032ca5ad0dd08e6ee32d407edb04be85efbebc29f40a833b6be7
- *   {"action":"dribbleBall","action_type":3,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":10,"n_thresholds":64,"prune":true,"smoothing":15.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.38150898357116564,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"pose_to_pose"}
+ * options: sha256 124b97c839e78880fd7e60b31485c06a81af2f15f5f3833353e9083b4815deb0
+ *   {"action":"dribbleBall","action_type":3,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":10,"n_thresholds":64,"prune":true,"smoothing":15.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.3815089835711656,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"pose_to_pose"}
  * test MAE 0.3207 s on 40 held-out rows (fit on the other 80); these tables are fit on all 120.
  * tree: 6 leaves, 11 nodes; features (pose_to_pose): dist, a_goal, a_at_goal, vtra, vtrag */
 

@@ -1,7 +1,7 @@
 /* sr_models.c: every generated action model, for sr_model_registry_init.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless.codegen 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 1
  * dribbleBall (type 3): data sha256 c112d21617180131e7c8fbdd8cb308807502576bb98c493a4bc85d1d0feb7fc1 */
 
 #include "sr_models.h"
