@@ -50,7 +50,26 @@ def runtime():
         f = getattr(lib, name)
         f.argtypes = [ctypes.c_int32]
         f.restype = ctypes.c_char_p
+    lib.sr_limit.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double)]
+    lib.sr_limit.restype = ctypes.c_int
+    lib.sr_limit_name.argtypes = [ctypes.c_int32]
+    lib.sr_limit_name.restype = ctypes.c_char_p
+    lib.sr_limit_count.restype = ctypes.c_int32
     return lib
+
+
+def limit(name):
+    """The runtime's own value of a named capacity, code or configured limit (sr/limits.h),
+    for the tests that check the Python copies of C facts."""
+    value = ctypes.c_double()
+    if runtime().sr_limit(name.encode(), ctypes.byref(value)) != SR_OK:
+        raise KeyError(f"the runtime has no limit {name!r}")
+    return value.value
+
+
+def limit_names():
+    lib = runtime()
+    return [lib.sr_limit_name(i).decode() for i in range(lib.sr_limit_count())]
 
 
 def model_library():

@@ -10,6 +10,7 @@ from seamless.native import import_lcm_types
 
 # The runtime's own values of these (sr_limit) are checked against them by test_limits.
 DRIBBLER_OFFSET = 0.34          # [m], docs/protocol.md
+BALL_RADIUS = 0.11              # [m], a FIFA size-5 ball
 # dribbleBall's precondition: the robot can only take the ball at a slow speed (the paper).
 DRIBBLE_ENTRY_SPEED = (0.0, 0.3)
 # The robot's own limit on any speed parameter (SR_ROBOT_V_MAX, docs/simulator.md).

@@ -14,6 +14,9 @@ import numpy as np
 from seamless import native
 
 
+FEATURES_MAX = 8      # features of one transform at most (SR_FEATURES_MAX; test_limits)
+
+
 @dataclasses.dataclass(frozen=True)
 class Transform:
     name: str        # = sr_features_name(kind)
@@ -138,7 +141,7 @@ def transform(spec, params):
     lib = library()
     n_out = len(t.features)
     out = np.empty((p.shape[0], n_out), dtype=np.float64)
-    row = (ctypes.c_double * 8)()  # SR_FEATURES_MAX
+    row = (ctypes.c_double * FEATURES_MAX)()
     base = p.ctypes.data
     step = p.strides[0]
     dp = ctypes.POINTER(ctypes.c_double)

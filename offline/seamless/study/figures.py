@@ -136,7 +136,7 @@ def figure1(path, sc, index, paths):
         if h is not None:
             ax.plot([h[1]], [h[2]], "o", color=c, ms=6, mfc="white")
             _arrow(ax, h[1], h[2], h[3], c, 0.35)
-    ax.add_patch(plt.Circle((sc.ball.x, sc.ball.y), 0.11, color="orange", zorder=3,
+    ax.add_patch(plt.Circle((sc.ball.x, sc.ball.y), soccer.BALL_RADIUS, color="orange", zorder=3,
                             label="ball"))
     ax.plot([sc.goal.x], [sc.goal.y], "kx", ms=10, mew=2, label="goal pose")
     _arrow(ax, sc.goal.x, sc.goal.y, sc.goal.phi, "k")
