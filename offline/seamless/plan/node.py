@@ -1,7 +1,7 @@
 """The planner node: belief state -> anchoring -> Fast Downward -> causal links -> SR_PLAN.
 
-It runs beside the runtime on the host (DESIGN.md): it allocates, and a plan takes about a
-tenth of a second. `make_plan` is the whole path for one belief state; `PlanNode` serves it
+It runs beside the runtime on the host, not in it (docs/design.md, "Processes"): it
+allocates, and a plan takes about a tenth of a second. `make_plan` is the whole path for one belief state; `PlanNode` serves it
 over LCM: at the first state of each new epoch, and whenever the runtime asks
 (SR_PLAN_REQUEST: it rejected a plan or a chain failed), it anchors the latest state,
 plans and publishes a plan_t on SR_PLAN. `seamless plan DOMAIN PROBLEM --json` prints the

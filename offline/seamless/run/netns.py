@@ -2,7 +2,7 @@
 
 LCM's default transport is UDP multicast. Every episode, demo, test and benchmark runs in a
 network namespace of its own with only a multicast-capable loopback, so no packet can leave
-the host (DESIGN.md, "Networking here").
+the host (docs/design.md, "Processes").
 """
 import os
 import shutil
