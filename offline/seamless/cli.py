@@ -4,13 +4,13 @@ import json
 import sys
 from pathlib import Path
 
-from seamless.run import netns
 from seamless.domain.scenario import ScenarioError
+from seamless.run import netns
 
 
 def _cmd_episode(args):
-    from seamless.run import episode
     from seamless.domain import scenario
+    from seamless.run import episode
     from seamless.run.session import Session
     sc = scenario.load(args.scenario)      # validate before any process starts
     again = netns.reexec_inside()
@@ -159,8 +159,8 @@ def _cmd_experiment(args):
 
 
 def _cmd_plan(args):
-    from seamless.plan import anchoring, bindings, pddl, node as plan_node, planner
     from seamless.domain import scenario
+    from seamless.plan import anchoring, bindings, node as plan_node, pddl, planner
     try:
         sc = scenario.load(args.scenario) if args.scenario else None
         belief, symbols = anchoring.task_world(

@@ -13,9 +13,9 @@ import time
 import lcm
 
 from seamless.domain import scenario
-from seamless.plan import anchoring, node as plan_node
-from seamless.paths import SCENARIOS
 from seamless.native import status_name
+from seamless.paths import SCENARIOS
+from seamless.plan import anchoring, node as plan_node
 from seamless.run.session import Session, reset_message
 
 SC = scenario.load(SCENARIOS / "plan" / "soccer_dribble.json")

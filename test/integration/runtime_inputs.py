@@ -11,9 +11,9 @@ import time
 import lcm
 
 from seamless.domain import soccer
+from seamless.domain.scenario import parse
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME
-from seamless.domain.scenario import parse
 
 sr = import_lcm_types()
 lc = lcm.LCM("udpm://239.255.76.67:7667?ttl=0")

@@ -10,9 +10,10 @@ import sys
 import pytest
 
 from seamless.domain import soccer
-from seamless.plan import anchoring, bindings, node as plan_node, planner
-from seamless.native import import_lcm_types
 from seamless.domain.scenario import Pose, Scenario
+from seamless.native import import_lcm_types
+from seamless.plan import anchoring, bindings, node as plan_node, planner
+from seamless_codegen import bindings as codegen
 
 DOMAINS = planner.DOMAINS
 
@@ -37,9 +38,10 @@ def test_shipped_tables_load_with_distinct_ids():
 
 
 def test_generated_c_is_committed_and_reproducible():
-    first, second = bindings.c_files(), bindings.c_files()
+    first = codegen.c_files(bindings.shipped())
+    second = codegen.c_files(bindings.shipped())
     assert first == second
-    names, stale = bindings.write(check=True)
+    names, stale = bindings.generate(check=True)
     assert stale == [], f"run seamless bindings: {stale}"
     for text in first.values():
         assert "GENERATED FILE, DO NOT EDIT" in text and "sha256" in text
@@ -47,7 +49,7 @@ def test_generated_c_is_committed_and_reproducible():
 
 
 def test_generated_c_has_exact_floats_and_sorted_operators():
-    c = bindings.c_files()["sr_bindings_soccer.c"]
+    c = codegen.c_files(bindings.shipped())["sr_bindings_soccer.c"]
     assert "0x1.3333333333333p-2" in c            # 0.3 exactly
     assert c.index("approachBall") < c.index("dribbleBall")
 

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from seamless.learn import features, synthetic, train
-from seamless_codegen import models as codegen
 from seamless.paths import ROOT
+from seamless_codegen import models as codegen
 
 GOLDEN = ROOT / "test" / "golden" / "codegen"
 CFLAGS = ["-std=c11", "-ffp-contract=off", "-Wall", "-Wextra", "-Wpedantic", "-Wundef",

@@ -8,8 +8,7 @@ from seamless.domain import arm, letters, soccer
 from seamless.learn import features, modeltree, predict, synthetic
 from seamless.plan import bindings
 from seamless.run import session
-from seamless_codegen import bindings as codegen_bindings
-from seamless_codegen import models as codegen_models
+from seamless_codegen import bindings as codegen_bindings, models as codegen_models
 
 COPIES = [
     ("max_params_per_action", predict.N_PARAMS),

@@ -19,8 +19,9 @@ from seamless.native import import_lcm_types
 
 EXEC_CHANNEL = "SR_EXEC"
 # Channels seamless writes or a robot's log of seamless traffic holds; read but not used.
-KNOWN_CHANNELS = ("SR_CHAIN", "SR_CMD", "SR_PLAN", "SR_RT_STATUS", "SR_SIM_CTRL",
-                  "SR_SIM_STATUS", "SR_STATE")
+# A name before any name it starts with: a suffix follows an underscore.
+KNOWN_CHANNELS = ("SR_CHAIN_REPORT", "SR_CHAIN", "SR_CMD", "SR_PLAN_REQUEST", "SR_PLAN",
+                  "SR_REFINE", "SR_RT_STATUS", "SR_SIM_CTRL", "SR_SIM_STATUS", "SR_STATE")
 
 
 # An event on disk: sync word, event number, timestamp, channel length, data length.

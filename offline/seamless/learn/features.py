@@ -1,6 +1,6 @@
 """Feature transforms of the action models: the C reference, called through ctypes.
 
-The transforms are defined once, in runtime/src/features/transform.h (documented in
+The transforms are defined once, in runtime/internal/sr_internal/transform.h (documented in
 runtime/include/sr/features.h); training rows are made by that same code, so a model never
 sees features computed differently from the runtime's. A domain adds a transform there, a
 `Transform` entry here, and its actions to `ACTIONS`.
@@ -12,7 +12,6 @@ import functools
 import numpy as np
 
 from seamless import native
-
 
 FEATURES_MAX = 8      # features of one transform at most (SR_FEATURES_MAX; test_limits)
 
@@ -63,10 +62,10 @@ LEAD_POSE_30CM = Transform("lead_pose_30cm", 3, 8, _P2P_FEATURES)
 # the motion per joint, and the larger distance (sr/features.h).
 REACH = Transform("reach", 4, 8, ("d_pan", "d_tilt", "u0_pan", "u0_tilt", "u1_pan",
                                   "u1_tilt", "d_max"))
-# The lead-pose features and the controller's own time estimate (sr_actions_plan_time), one
+# The lead-pose features and the controller's own time estimate (sr_actions_path_time), one
 # kind per soccer action: the estimate plans with that action's limits. More accurate models
-# at about 20 times the prediction cost, so offered to training only on request
-# (`seamless train --planned`, docs/refinement.md "What the models miss").
+# at a far higher prediction cost (docs/refinement.md, "What the models miss", measures it),
+# so offered to training only on request (`seamless train --planned`).
 _PLANNED_FEATURES = _P2P_FEATURES + ("t_plan",)
 PLANNED_GOTO_POSE = Transform("planned_goto_pose", 5, 8, _PLANNED_FEATURES)
 PLANNED_APPROACH_BALL = Transform("planned_approach_ball", 6, 8, _PLANNED_FEATURES)

@@ -25,15 +25,14 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from seamless_codegen import bindings as codegen
-from seamless_codegen.bindings import (MAX_ARGS, MAX_LINKS, MAX_RANGES, MAX_SHARED,
-                                       MAX_STEPS, MAX_SYMBOLS, PLAN_ABI)  # noqa: F401
-
 from seamless import native
 from seamless.domain import soccer
 from seamless.domain.soccer import N_START, PARAMS
 from seamless.paths import BINDINGS_DIR, DOMAINS
 from seamless.plan import pddl
+from seamless_codegen import bindings as codegen
+from seamless_codegen.bindings import (MAX_ARGS, MAX_LINKS, MAX_RANGES, MAX_SHARED,  # noqa: F401
+                                       MAX_STEPS, MAX_SYMBOLS, PLAN_ABI)
 
 FORMAT = "seamless-bindings/1"
 COORDS = ("x", "y", "phi", "v")

@@ -13,8 +13,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from seamless.plan import anchoring, bindings, causal, pddl, planner
 from seamless.native import import_lcm_types
+from seamless.plan import anchoring, bindings, causal, pddl, planner
 
 
 @dataclass

@@ -11,6 +11,7 @@ from seamless import native
 from seamless.domain import arm, letters, soccer
 from seamless.native import status_name, status_text
 from seamless.run.session import max_ticks, reset_message
+
 # Success is judged by the plant, not by the runtime: the ball must end near the goal.
 BALL_GOAL_TOLERANCE = 0.30   # [m]
 ROBOT_GOAL_TOLERANCE = 0.30  # [m], a plan without a ball: the robot's centre at the end

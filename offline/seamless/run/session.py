@@ -16,9 +16,9 @@ from pathlib import Path
 
 import lcm
 
-from seamless.run import netns
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME, SR_SIM, SR_SIM_ARM, require_binaries
+from seamless.run import netns
 
 CONTROL_PERIOD = 0.010    # [s], docs/protocol.md
 

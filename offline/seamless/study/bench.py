@@ -18,10 +18,10 @@ import time
 
 import lcm
 
-from seamless.run import episode, netns
 from seamless.domain import scenario
 from seamless.native import import_lcm_types
 from seamless.paths import BUILD, SCENARIOS, SR_RUNTIME
+from seamless.run import episode, netns
 from seamless.run.session import Session
 
 ROUND_TRIPS = 2000          # bounded in count ...

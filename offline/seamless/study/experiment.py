@@ -39,8 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from seamless import native
-from seamless.domain import scenario as scenario_mod
-from seamless.domain import soccer
+from seamless.domain import scenario as scenario_mod, soccer
 from seamless.domain.scenario import Pose, Profile, Scenario
 from seamless.learn import predict
 from seamless.learn.babble import AREA, DRIBBLE_DIST, X_HALF, Y_HALF  # noqa: F401
@@ -48,8 +47,8 @@ from seamless.paths import BUILD
 from seamless.run import episode as episode_mod
 from seamless.run.pool import Pool
 from seamless.run.session import max_ticks, reset_message
-from seamless.study.oracle import (ORACLE_ANGLES, ORACLE_DEFAULT_K, ORACLE_ROUNDS,
-                                   ORACLE_SPEEDS, OracleSearch)
+from seamless.study.oracle import (ORACLE_ANGLES, ORACLE_DEFAULT_K, ORACLE_ROUNDS, ORACLE_SPEEDS,
+                                   OracleSearch)
 from seamless.study.stats import oracle_share, paired_stats
 
 MODES = native.mode_names()   # default, greedy, refined

@@ -20,11 +20,10 @@ predicting as the runtime does (C features, clamping; ActionModel.predict_params
 
     shipped    `seamless train`: the lead-pose transforms
     planned    `seamless train --planned`: also the planned transforms, whose last feature
-               is the controller's own time estimate (sr_actions_plan_time, sr/actions.h)
+               is the controller's own time estimate (sr_actions_path_time, sr/actions.h)
 
-The planned models are not shipped: a prediction costs about 20 of the shipped ones
-(`make bench-models`), beyond the refiner's time goals (docs/refinement.md, "What the
-models miss").
+The planned models are not shipped: a prediction costs too much for the refiner's time
+goals (docs/refinement.md, "What the models miss", with the figures of `make bench-models`).
 """
 import argparse
 import json
@@ -33,8 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
-from seamless.study.stats import oracle_share
 from seamless.learn.models import train_shipped
+from seamless.study.stats import oracle_share
 
 ACTION_TYPES = ("approachBall", "dribbleBall")
 TOP_SPEED = 0.3     # the arrival speed every mode and the oracle choose (docs/refinement.md)

@@ -12,9 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from seamless.domain import soccer
+from seamless.domain import scenario as scenario_mod, soccer
 from seamless.learn import predict
-from seamless.domain import scenario as scenario_mod
 
 COLORS = {"greedy": "tab:red", "refined": "tab:blue", "default": "tab:gray"}
 
