@@ -53,6 +53,7 @@ def compile_lib(tmp_path, files, opt, name="libgen.so"):
     codegen.write(files, gen)
     out = tmp_path / name
     cmd = ["cc", *CFLAGS, *opt.split(), "-shared", f"-I{ROOT / 'runtime' / 'include'}",
+           f"-I{ROOT / 'runtime' / 'internal'}",
            f"-I{gen}", *C_SOURCES, *sorted(str(gen / f) for f in files if f.endswith(".c")),
            "-o", str(out), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
