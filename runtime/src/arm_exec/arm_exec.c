@@ -1,7 +1,7 @@
 /* arm_exec: runs a chain of reaches without stopping between them, and holds the arm when
  * there is nothing to run (sr/arm_exec.h). The parts that do not depend on the controller
  * (the load checks, the refinement and values as an action starts, the prediction, the
- * time limit, the end of the chain, the event) are sr_exec's own (exec/shared.h). */
+ * time limit, the end of the chain, the event) are sr_exec's own (sr_internal/exec_shared.h). */
 #include "sr/arm_exec.h"
 
 #include <math.h>
