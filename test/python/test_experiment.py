@@ -62,7 +62,7 @@ def test_scenarios_are_seeded_valid_and_in_the_trained_domain(tmp_path):
         assert sc.to_json() == experiment.draw(7, i, "perturbed").to_json()   # replayable
         assert sc.profile == experiment.PROFILES["perturbed"]
         for p in (sc.robot, sc.ball, sc.goal):
-            assert abs(p.x) <= experiment.X_HALF and abs(p.y) <= experiment.Y_HALF
+            assert abs(p.x) <= experiment.AREA[0] and abs(p.y) <= experiment.AREA[1]
         d = soccer.dribbler_point(sc.robot.x, sc.robot.y, sc.robot.phi)
         assert 1.0 <= math.dist(d, (sc.ball.x, sc.ball.y)) <= 6.0
         assert math.dist((sc.robot.x, sc.robot.y), (sc.ball.x, sc.ball.y)) >= 1.0

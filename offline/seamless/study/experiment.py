@@ -42,7 +42,7 @@ from seamless import native
 from seamless.domain import scenario as scenario_mod, soccer
 from seamless.domain.scenario import Pose, Profile, Scenario
 from seamless.learn import predict
-from seamless.learn.babble import AREA, DRIBBLE_DIST, X_HALF, Y_HALF  # noqa: F401
+from seamless.learn.babble import AREA, DRIBBLE_DIST
 from seamless.paths import BUILD
 from seamless.run import episode as episode_mod
 from seamless.run.pool import Pool
