@@ -104,11 +104,12 @@ models: all
 
 # Binding tables: offline/domains/*/bindings.json -> runtime/bindings/ (docs/planning.md).
 # Commit the result; make test checks that the committed C is what the tables generate.
+# Both need the runtime's library: it names the controllers a table may bind.
 .PHONY: bindings check-bindings
-bindings: $(DEPS_STAMP)
+bindings: $(DEPS_STAMP) $(LCM_STAMP) $(RT_SHARED)
 	@$(VENV)/bin/seamless bindings
 
-check-bindings: $(DEPS_STAMP)
+check-bindings: $(DEPS_STAMP) $(LCM_STAMP) $(RT_SHARED)
 	@$(VENV)/bin/seamless bindings --check
 
 # The committed C must be exactly what the committed logs generate.
