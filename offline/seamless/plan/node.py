@@ -242,28 +242,50 @@ class PlanNode:
         self.lc.publish("SR_PLAN" + self.suffix, data)
 
 
-def serve(argv=None):
-    """`python -m seamless.plan.node DOMAIN PROBLEM ...`: the planner node as a process."""
+def _goal(text):
+    """argparse type of --goal: three finite numbers x,y,phi."""
     import argparse
-    import signal
-    import sys
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        values = None
+    if values is None or len(values) != 3 or not all(map(math.isfinite, values)):
+        raise argparse.ArgumentTypeError(f"expected three finite numbers x,y,phi, got {text!r} "
+                                         "(with a negative x: --goal=-2,0,0)")
+    return tuple(values)
 
-    import lcm
+
+def parser():
+    """The planner node's argument parser (serve)."""
+    import argparse
     p = argparse.ArgumentParser(prog="seamless plan-node", description=(
         "The planner node: answers SR_PLAN_REQUEST with an anchored plan on SR_PLAN."))
     p.add_argument("domain")
     p.add_argument("problem")
     p.add_argument("--world", help="symbol coordinates (default PROBLEM.world.json)")
-    p.add_argument("--goal", help="x,y,phi of the goal pose (soccer: goalpose)")
+    p.add_argument("--goal", type=_goal, help="x,y,phi of the goal pose (soccer: goalpose); "
+                   "one word --goal=X,Y,PHI when X is negative")
     p.add_argument("--mode", type=int, default=2, help="chain_t.MODE_* (default 2, refined)")
     p.add_argument("--lcm", default=None, help="LCM URL of the runtime's bus")
     p.add_argument("--suffix", default="")
     p.add_argument("--max-time", type=float, default=3600.0,
                    help="exit after this many seconds (default 3600)")
     p.add_argument("--quiet", action="store_true")
-    a = p.parse_args(argv)
-    _, symbols = anchoring.task_world(a.problem, a.goal.split(",") if a.goal else None,
-                                      a.world)
+    return p
+
+
+def serve(argv=None):
+    """`python -m seamless.plan.node DOMAIN PROBLEM ...`: the planner node as a process."""
+    import signal
+    import sys
+
+    import lcm
+    a = parser().parse_args(argv)
+    try:
+        _, symbols = anchoring.task_world(a.problem, a.goal, a.world)
+    except anchoring.AnchoringError as e:
+        print(f"seamless plan-node: {e}", file=sys.stderr)
+        return 2
     lc = lcm.LCM(a.lcm) if a.lcm else lcm.LCM()
     log = (lambda s: None) if a.quiet else (lambda s: print(s, file=sys.stderr, flush=True))
     node = PlanNode(lc, a.domain, a.problem, symbols, a.mode, a.suffix, log=log)

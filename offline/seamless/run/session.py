@@ -88,6 +88,18 @@ def state_epoch(data):
     return int.from_bytes(data[24:28], "big", signed=True)
 
 
+def plan_node_args(task, goal, mode, url, suffix=""):
+    """The planner node's command-line arguments (python -m seamless.plan.node ...). The goal
+    is one word `--goal=x,y,phi`: as two words, a negative x (`--goal -2.0,...`) would be
+    read by argparse as an option."""
+    args = [str(task.domain_path), str(task.problem_path),
+            "--goal=" + ",".join(f"{float(v)!r}" for v in goal),
+            "--mode", str(mode), "--lcm", url]
+    if suffix:
+        args += ["--suffix", suffix]
+    return args
+
+
 class Session:
     def __init__(self, suffix="", url=None, log_dir=None, record_states=True,
                  spawn=True, state_url=None, cmd_url=None, cpus=None, runtime_args=(),
@@ -336,11 +348,8 @@ class Session:
             proc.wait()
             out.close()
         out = open(self.log_dir / "plan_node.stderr", "wb")
-        args = [sys.executable, "-m", "seamless.plan.node", str(task.domain_path),
-                str(task.problem_path), "--goal", ",".join(f"{v!r}" for v in goal),
-                "--mode", str(mode), "--lcm", self.url]
-        if self.suffix:
-            args += ["--suffix", self.suffix]
+        args = [sys.executable, "-m", "seamless.plan.node",
+                *plan_node_args(task, goal, mode, self.url, self.suffix)]
         self._procs["plan_node"] = (subprocess.Popen(args, stdout=out, stderr=out), out)
         # Subscribed before the reset, so that the runtime's first request is heard (a
         # later one would come 0.5 s on and count in the episode's planning latency).
