@@ -194,10 +194,10 @@ def _cmd_plan(args):
 
 
 def _cmd_bindings(args):
-    from seamless.plan import bindings
+    from seamless.plan import bindings, pddl
     try:
         names, stale = bindings.generate(check=args.check)
-    except bindings.BindingError as exc:
+    except (bindings.BindingError, pddl.PddlError) as exc:
         print(f"seamless: {exc}", file=sys.stderr)
         return 2
     if args.check:

@@ -198,12 +198,20 @@ def load(path):
     """Read and validate a scenario file."""
     path = Path(path)
     try:
-        text = path.read_text()
+        raw = path.read_bytes()
     except OSError as exc:
         raise ScenarioError(f"{path}: cannot read: {exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"{path}: not JSON: not UTF-8 text (the byte "
+                            f"0x{raw[exc.start]:02x} at byte {exc.start})") from None
     try:
         obj = json.loads(text)
     except json.JSONDecodeError as exc:
         raise ScenarioError(f"{path}: not JSON: {exc.msg} at line {exc.lineno}, "
                             f"column {exc.colno}") from None
+    except RecursionError:
+        raise ScenarioError(f"{path}: not JSON this loader can read: nested too deeply") \
+            from None
     return parse(obj, str(path))

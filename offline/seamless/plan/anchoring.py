@@ -80,9 +80,16 @@ def load_world(path):
     """(Belief, {symbol: (x, y, phi, v)}) of a world file; errors name the field."""
     path = Path(path)
     try:
-        w = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as e:
-        raise AnchoringError(f"{path}: {e}") from None
+        w = json.loads(path.read_bytes().decode("utf-8"))
+    except OSError as e:
+        raise AnchoringError(f"{path}: cannot read: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise AnchoringError(f"{path}: not UTF-8 text (byte {e.start})") from None
+    except json.JSONDecodeError as e:
+        raise AnchoringError(f"{path}: not JSON: {e}") from None
+    except RecursionError:
+        raise AnchoringError(f"{path}: not JSON this loader can read: nested too deeply") \
+            from None
     src = path.name
     if not isinstance(w, dict) or w.get("format") != FORMAT:
         raise AnchoringError(f"{src}: format: expected {FORMAT!r}")

@@ -185,12 +185,20 @@ def load(domain_name):
 
 def load_file(path, domain_path):
     path = Path(path)
-    raw = path.read_bytes()
     src = f"{path.parent.name}/{path.name}"   # as in offline/domains/: no absolute path
     try:
-        spec = json.loads(raw)
+        raw = path.read_bytes()
+    except OSError as e:
+        raise BindingError(f"{path}: cannot read the binding table: {e.strerror} (a domain's "
+                           "bindings.json sits next to its domain.pddl)") from None
+    try:
+        spec = json.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError as e:
+        raise BindingError(f"{src}: not UTF-8 text (byte {e.start})") from None
     except json.JSONDecodeError as e:
         raise BindingError(f"{src}:{e.lineno}: {e.msg}") from None
+    except RecursionError:
+        raise BindingError(f"{src}: not JSON this loader can read: nested too deeply") from None
     domain = pddl.load_domain(domain_path)
 
     def need(obj, key, where):
@@ -300,7 +308,13 @@ def load_file(path, domain_path):
 
 
 def shipped():
-    """The Bindings of every domain under offline/domains/ that has a bindings.json."""
+    """The Bindings of every domain under offline/domains/ (each domain.pddl there needs its
+    bindings.json)."""
+    for d in sorted(DOMAINS.iterdir()):
+        if (d / "domain.pddl").is_file() and not (d / "bindings.json").is_file():
+            raise BindingError(f"{d / 'bindings.json'}: missing: every domain under "
+                               f"offline/domains/ needs its binding table next to its "
+                               "domain.pddl")
     return [load(p.parent.name) for p in sorted(DOMAINS.glob("*/bindings.json"))]
 
 

@@ -307,9 +307,15 @@ def _literals(x, path, line, predicates, resolve, what, allow_negative, negative
 def _read(path):
     path = Path(path)
     try:
-        text = path.read_text()
+        raw = path.read_bytes()
     except OSError as e:
         raise PddlError(path, 0, f"expected a readable PDDL file ({e.strerror})") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = raw[:e.start].count(b"\n") + 1
+        raise PddlError(path, line, f"expected UTF-8 text, found the byte 0x{raw[e.start]:02x} "
+                                    f"(byte {e.start} of the file)") from None
     form = read_sexpr(text, path)
     if not form or not isinstance(form[0], Sym) or form[0] != "define":
         raise PddlError(path, form.line, "expected (define ...), found "
