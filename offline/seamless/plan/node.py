@@ -49,7 +49,8 @@ def make_plan(domain_path, problem_path, belief, symbols, timeout=10.0):
     with tempfile.TemporaryDirectory(prefix="seamless-anchored-") as tmp:
         p = Path(tmp) / f"{Path(problem_path).stem}.pddl"
         p.write_text(anchored.text)
-        steps = planner.plan(domain_path, p, timeout=timeout)
+        steps = planner.plan(domain_path, p, timeout=timeout,
+                             source=f"{problem_path} (as anchored)")
     cp = causal.causal_plan(anchored.problem, steps)
     names = tuple(anchored.symbols)            # sorted
     if len(names) > bindings.MAX_SYMBOLS or len(steps) > bindings.MAX_STEPS:

@@ -80,11 +80,14 @@ def _read_plan(text, problem, plan_file):
     return steps
 
 
-def plan(domain_path, problem_path, timeout=10.0):
+def plan(domain_path, problem_path, timeout=10.0, source=None):
     """A total-order plan for the problem: a list of Step(name, args), names spelled as in the
     PDDL files. Raises PddlError (file:line: expected ...), UnsolvableError, PlannerTimeout
-    (after killing the planner) or PlannerError."""
+    (after killing the planner) or PlannerError. source: the file the planner's messages
+    name (default problem_path; the planner node plans a temporary anchored copy of the
+    user's problem and names the user's file)."""
     domain_path, problem_path = Path(domain_path).resolve(), Path(problem_path).resolve()
+    name = problem_path if source is None else source
     problem = pddl.load_problem(problem_path, pddl.load_domain(domain_path))
     driver = fast_downward_driver()
     with tempfile.TemporaryDirectory(prefix="seamless-fd-") as tmp:
@@ -101,24 +104,24 @@ def plan(domain_path, problem_path, timeout=10.0):
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)    # the driver and its search child
             proc.communicate()
-            raise PlannerTimeout(f"Fast Downward gave no plan for {problem_path} within "
+            raise PlannerTimeout(f"Fast Downward gave no plan for {name} within "
                                  f"{timeout:g} s (killed)") from None
         code = proc.returncode
         if code in _UNSOLVABLE:
-            raise UnsolvableError(f"{problem_path}: unsolvable: {_UNSOLVABLE[code]} "
+            raise UnsolvableError(f"{name}: unsolvable: {_UNSOLVABLE[code]} "
                                   f"(Fast Downward exit code {code})")
         if code in _OUT_OF_TIME:
-            raise PlannerTimeout(f"Fast Downward ran out of time on {problem_path} "
+            raise PlannerTimeout(f"Fast Downward ran out of time on {name} "
                                  f"(exit code {code})")
         if code != 0 or not plan_file.exists():
             tail = "\n".join(out.splitlines()[-15:])
-            raise PlannerError(f"Fast Downward failed on {problem_path} (exit code {code}):\n"
+            raise PlannerError(f"Fast Downward failed on {name} (exit code {code}):\n"
                                f"{tail}")
         steps = _read_plan(plan_file.read_text(), problem, plan_file)
     try:
         pddl.check_plan(problem, steps)
     except PlanError as e:
-        raise PlannerError(f"the planner's plan for {problem_path} is not valid: {e}") from None
+        raise PlannerError(f"the planner's plan for {name} is not valid: {e}") from None
     return steps
 
 
