@@ -1,11 +1,42 @@
 """Command line of seamless: `seamless --help` lists the verbs, `seamless VERB --help` each."""
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
 from seamless.domain.scenario import ScenarioError
 from seamless.run import netns
+
+INT64_MAX = 2**63 - 1   # sr_runtime's --refine-evals, --refine-deadline-us: int64 counts >= 1
+                        # (parse_count in runtime/src/bridge/main.c)
+
+
+def _integer(lo, hi=None):
+    """argparse type: an integer in [lo, hi] (hi None: no upper bound)."""
+    what = f"an integer >= {lo}" if hi is None else f"an integer in [{lo}, {hi}]"
+
+    def parse(text):
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        if v < lo or (hi is not None and v > hi):
+            raise argparse.ArgumentTypeError(f"{v} is out of range: expected {what}")
+        return v
+    return parse
+
+
+def _positive_seconds(text):
+    """argparse type: a finite number of seconds > 0."""
+    try:
+        v = float(text)
+    except ValueError:
+        v = None
+    if v is None or not math.isfinite(v) or v <= 0:
+        raise argparse.ArgumentTypeError(f"expected a finite number of seconds > 0, got "
+                                         f"{text!r}")
+    return v
 
 
 def _cmd_episode(args):
@@ -69,6 +100,12 @@ def _cmd_babble(args):
 
 def _cmd_babble_all(args):
     from seamless.learn import models
+    actions = [b.action for b in models.SHIPPED]
+    for a in args.action or ():
+        if a not in actions:
+            print(f"seamless: babble-all: --action: {a!r} is not one of {', '.join(actions)}",
+                  file=sys.stderr)
+            return 2
     again = netns.reexec_inside()
     if again is not None:
         return again
@@ -132,13 +169,10 @@ def _cmd_experiment(args):
     if args.episodes < 1 or args.oracle < 0 or args.oracle_angles < 1 or \
             args.oracle_rounds < 0 or not speeds or \
             any(not v_lo <= v <= v_hi for v in speeds) or \
-            (args.sensor_noise is not None and not 0.0 <= args.sensor_noise <= 0.5) or \
-            (args.refine_evals is not None and args.refine_evals < 1) or \
-            (args.refine_deadline_us is not None and args.refine_deadline_us < 1):
+            (args.sensor_noise is not None and not 0.0 <= args.sensor_noise <= 0.5):
         print("seamless: experiment: --episodes >= 1, --oracle >= 0, --oracle-angles >= 1, "
               f"--oracle-rounds >= 0, --oracle-speeds in [{v_lo:g}, {v_hi:g}], "
-              "--sensor-noise in [0, 0.5], "
-              "--refine-evals >= 1, --refine-deadline-us >= 1", file=sys.stderr)
+              "--sensor-noise in [0, 0.5]", file=sys.stderr)
         return 2
     again = netns.reexec_inside()
     if again is not None:
@@ -236,11 +270,12 @@ def _parser():
     b.add_argument("--domain", choices=["soccer"], default="soccer")
     b.add_argument("--action", required=True, choices=["approachBall", "dribbleBall"],
                    help="the action to babble (dribbleBall runs after an approachBall)")
-    b.add_argument("-n", type=int, required=True, help="episodes (at most, with "
+    b.add_argument("-n", type=_integer(1), required=True, help="episodes (at most, with "
                    "--until-stable)")
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--out", required=True, help="LCM log of the execution events")
-    b.add_argument("--jobs", type=int, help="parallel simulator instances (default: cores)")
+    b.add_argument("--jobs", type=_integer(1),
+                   help="parallel simulator instances, >= 1 (default: cores)")
     b.add_argument("--external", metavar="LCM_URL",
                    help="babble a robot whose runtime and plant already run on this LCM "
                    "network (nothing is started, no private namespace)")
@@ -252,7 +287,8 @@ def _parser():
 
     ba = verbs.add_parser("babble-all", help="babble every shipped model's action into "
                           "runtime/models/data/ (make models)")
-    ba.add_argument("--jobs", type=int, help="parallel simulator instances (default: cores)")
+    ba.add_argument("--jobs", type=_integer(1),
+                    help="parallel simulator instances, >= 1 (default: cores)")
     ba.add_argument("--action", action="append", help="only this action (repeatable; the "
                     "other logs stay as they are)")
     ba.set_defaults(func=_cmd_babble_all)
@@ -280,7 +316,8 @@ def _parser():
                     "PROBLEM.world.json next to the problem)")
     pl.add_argument("--scenario", help="take the belief state (robot, ball) and the goal "
                     "pose from this scenario file")
-    pl.add_argument("--timeout", type=float, default=10.0, help="planner time limit [s]")
+    pl.add_argument("--timeout", type=_positive_seconds, default=10.0,
+                    help="planner time limit [s], > 0 (default 10)")
     pl.add_argument("--json", action="store_true", help="print the result as JSON")
     pl.set_defaults(func=_cmd_plan)
 
@@ -315,11 +352,14 @@ def _parser():
     x.add_argument("--sensor-noise", type=float, metavar="SIGMA",
                    help="override the profile's pose noise [m, rad] (e.g. to measure the "
                    "runtime's sensitivity to it)")
-    x.add_argument("--refine-evals", type=int, metavar="N", help="the runtime's refinement "
-                   "budget in evaluations (default: its own, 3000)")
-    x.add_argument("--refine-deadline-us", type=int, metavar="N", help="the runtime's "
-                   "refinement deadline (default: its own, 5000)")
-    x.add_argument("--jobs", type=int, help="parallel simulator instances (default: cores)")
+    x.add_argument("--refine-evals", type=_integer(1, INT64_MAX), metavar="N",
+                   help="the runtime's refinement budget in evaluations, 1 to 2^63 - 1 "
+                   "(default: its own, 3000)")
+    x.add_argument("--refine-deadline-us", type=_integer(1, INT64_MAX), metavar="N",
+                   help="the runtime's refinement deadline [us], 1 to 2^63 - 1 (default: its "
+                   "own, 5000)")
+    x.add_argument("--jobs", type=_integer(1),
+                   help="parallel simulator instances, >= 1 (default: cores)")
     x.add_argument("--figure-episode", type=int, help="the episode of the figures (default: "
                    "of those where greedy and refined chose differently, the one with the "
                    "median improvement)")

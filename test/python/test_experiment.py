@@ -117,7 +117,8 @@ def test_refine_options_refused_before_anything_runs():
     from conftest import run_cli
     for bad in (("--refine-evals", 0), ("--refine-deadline-us", -5)):
         r = run_cli("experiment", "--episodes", 1, *bad, timeout=30)
-        assert r.returncode == 2 and "--refine-evals >= 1" in r.stderr
+        assert r.returncode == 2 and f"argument {bad[0]}: " in r.stderr
+        assert "expected an integer in [1, 9223372036854775807]" in r.stderr
 
 
 def test_json_structure(tiny):
