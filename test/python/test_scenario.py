@@ -97,3 +97,107 @@ def test_shipped_scenarios_are_valid():
 def test_help_lists_verbs(cli):
     r = cli("--help")
     assert r.returncode == 0 and "episode" in r.stdout and "demo" in r.stdout
+
+
+# ---- the simulator's limits (issue 13): what the simulator refuses, the loader refuses
+
+def _c_params():
+    """sim_soccer_default_params' `p->NAME = VALUE;` of sim/soccer_world.c, evaluated."""
+    import math
+    import re
+
+    from conftest import ROOT
+    text = (ROOT / "sim" / "soccer_world.c").read_text()
+    out = {}
+    for name, expr in re.findall(r"p->([a-z_.]+) = ([0-9.eM_PI*/ +-]+);", text):
+        out[name] = eval(expr.replace("M_PI", "math.pi"), {"math": math})
+    return out, text
+
+
+def test_profile_and_body_limits_are_the_simulators():
+    import re
+
+    from conftest import ROOT
+    params, text = _c_params()
+    for name in ("chassis_length", "chassis_width", "ball_radius", "guide_radius",
+                 "guide_clearance", "guide_depth_frac", "roller_radius",
+                 "roller_contact_angle", "roller_preload_depth", "held_back_tol",
+                 "held_front_tol", "held_side_tol"):
+        assert getattr(scenario, name.upper()) == pytest.approx(params[name], abs=1e-12), name
+    header = (ROOT / "sim" / "soccer_world.h").read_text()
+    off = float(re.search(r"#define SIM_SOCCER_DRIBBLER_OFFSET ([0-9.]+)", header).group(1))
+    assert scenario.soccer.DRIBBLER_OFFSET == off
+    assert float(re.search(r"double r = p->ball_radius, tol = ([0-9.]+);", text).group(1)) \
+        == scenario.OVERLAP_TOL
+    for field, const in (("wheel_slip", scenario.SIM_MAX_WHEEL_SLIP),
+                         ("ball_rolling_friction", scenario.SIM_MAX_BALL_ROLLING_FRICTION)):
+        m = re.search(rf"in->{field} >= 0\.0 && in->{field} <= ([0-9.]+)\)", text)
+        assert float(m.group(1)) == const, field
+    plant = (ROOT / "sim" / "plant.h").read_text()
+    assert int(re.search(r"#define SIM_PLANT_MAX_DELAY (\d+)", plant).group(1)) == \
+        scenario.SIM_MAX_ACTUATION_DELAY
+    assert float(re.search(r"#define SIM_PLANT_MAX_SENSOR_NOISE ([0-9.]+)", plant).group(1)) \
+        == scenario.SIM_MAX_SENSOR_NOISE
+    # the loader's ranges lie within the simulator's
+    assert scenario.MAX_SENSOR_NOISE <= scenario.SIM_MAX_SENSOR_NOISE
+    assert scenario.MAX_ACTUATION_DELAY <= scenario.SIM_MAX_ACTUATION_DELAY
+    assert scenario.MAX_WHEEL_SLIP == scenario.SIM_MAX_WHEEL_SLIP
+    assert scenario.MAX_BALL_ROLLING_FRICTION == scenario.SIM_MAX_BALL_ROLLING_FRICTION
+
+
+@pytest.mark.parametrize("value, ok", [(0.1, True), (0.0094, True), (0.1001, False),
+                                       (1.0, False)])
+def test_rolling_friction_the_simulator_refuses(value, ok):
+    obj = copy.deepcopy(GOOD)
+    obj["profile"] = {"ball_rolling_friction": value}
+    if ok:
+        assert scenario.parse(obj, "s.json").profile.ball_rolling_friction == value
+    else:
+        with pytest.raises(scenario.ScenarioError,
+                           match=r"s.json: profile.ball_rolling_friction: .* out of range "
+                                 r"\[0, 0.1\]"):
+            scenario.parse(obj, "s.json")
+
+
+@pytest.mark.parametrize("ball, part", [
+    ((0.0, 1.0), "chassis"),            # at the robot's centre
+    ((0.25, 1.0), "chassis"),           # touching the front
+    ((-0.3, 1.0), "chassis"),           # behind
+    ((0.0, 1.25), "chassis"),           # beside
+    ((0.36, 1.02), "guide posts"),      # 2 cm beside the pocket: on a post
+    ((0.34, 1.0), None),                # held: in the pocket
+    ((0.35, 1.0), None),
+    ((0.5, 1.0), None),                 # clear ahead
+    ((0.0, 1.31), None),                # clear beside (0.18 + 0.11 + tolerance)
+])
+def test_ball_overlapping_the_robot(ball, part):
+    obj = mutate("ball.x", ball[0])
+    obj["ball"]["y"] = ball[1]
+    if part is None:
+        scenario.parse(obj, "s.json")
+    else:
+        with pytest.raises(scenario.ScenarioError,
+                           match=rf"s.json: ball: the ball at .* overlaps the robot at "
+                                 rf"\(0, 1, phi 0\) \(its {part};"):
+            scenario.parse(obj, "s.json")
+
+
+def test_overlap_follows_the_heading():
+    import math
+    obj = mutate("robot.phi", math.pi / 2)          # facing +y: the pocket is at y + 0.34
+    obj["ball"] = {"x": 0.0, "y": 1.34}
+    scenario.parse(obj, "s.json")
+    obj["ball"] = {"x": 0.3, "y": 1.0}              # beside the chassis now (0.18 + 0.11)
+    scenario.parse(obj, "s.json")
+    obj["ball"] = {"x": 0.25, "y": 1.0}
+    with pytest.raises(scenario.ScenarioError, match="its chassis"):
+        scenario.parse(obj, "s.json")
+
+
+def test_cli_refuses_an_overlapping_ball(cli, tmp_path):
+    obj = mutate("ball.x", 0.1)
+    p = tmp_path / "touching.json"
+    p.write_text(json.dumps(obj))
+    r = cli("episode", p)
+    assert r.returncode == 2 and f"{p}: ball: the ball at (0.1, 1) overlaps the robot" \
+        in r.stderr, r.stderr

@@ -18,6 +18,37 @@ FORMAT = "seamless-scenario/1"
 FIELD_HALF_LENGTH = 9.0
 FIELD_HALF_WIDTH = 6.0
 
+# The simulator's limits on a reset (sim/plant.c sim_plant reset, sim/soccer_world.c
+# sim_soccer_validate_init): the loader refuses what the simulator would refuse, so a bad
+# scenario is an error here and not a reset the simulator ignores (then a timeout).
+# test_scenario.py reads each number from the C source and compares.
+SIM_MAX_SENSOR_NOISE = 1.0         # SIM_PLANT_MAX_SENSOR_NOISE (sim/plant.h)
+SIM_MAX_ACTUATION_DELAY = 100      # SIM_PLANT_MAX_DELAY (sim/plant.h) [ticks]
+SIM_MAX_WHEEL_SLIP = 0.9           # sim_soccer_validate_init: wheel_slip <= 0.9
+SIM_MAX_BALL_ROLLING_FRICTION = 0.1  # sim_soccer_validate_init: ball_rolling_friction <= 0.1
+# The loader's own ranges, within the simulator's: sensor noise and delay beyond these are
+# not experiments the models were meant for (docs/design.md, "Scenario files").
+MAX_SENSOR_NOISE = 0.5
+MAX_ACTUATION_DELAY = 50
+MAX_WHEEL_SLIP = SIM_MAX_WHEEL_SLIP
+MAX_BALL_ROLLING_FRICTION = SIM_MAX_BALL_ROLLING_FRICTION
+
+# The robot's body as the simulator builds it (sim_soccer_default_params in
+# sim/soccer_world.c, names as there), for the simulator's overlap check of ball and robot.
+CHASSIS_LENGTH = 0.45              # chassis_length [m]
+CHASSIS_WIDTH = 0.36               # chassis_width [m]
+BALL_RADIUS = soccer.BALL_RADIUS   # ball_radius 0.11 m
+GUIDE_RADIUS = 0.01                # guide_radius: the dribbler's two posts [m]
+GUIDE_CLEARANCE = 0.002            # guide_clearance [m]
+GUIDE_DEPTH_FRAC = 1.0 / 3.0       # guide_depth_frac
+ROLLER_RADIUS = 0.02               # roller_radius [m]
+ROLLER_CONTACT_ANGLE = 25.0 * math.pi / 180.0   # roller_contact_angle [rad]
+ROLLER_PRELOAD_DEPTH = 0.002       # roller_preload_depth [m]
+HELD_BACK_TOL = 0.02               # held_back_tol: the pocket [m]
+HELD_FRONT_TOL = 0.03              # held_front_tol [m]
+HELD_SIDE_TOL = 0.04               # held_side_tol [m]
+OVERLAP_TOL = 0.001                # sim_soccer_validate_init's tol [m]
+
 
 class ScenarioError(ValueError):
     """A scenario file is missing a field, has a mistyped one or one out of range."""
@@ -160,6 +191,44 @@ def _field_pose(reader, name, with_speed, with_heading=True):
     return Pose(x, y, phi, v)
 
 
+def _rect_distance(x, y, x0, x1, half_w):
+    ox = x0 - x if x < x0 else (x - x1 if x > x1 else 0.0)
+    oy = abs(y) - half_w if abs(y) > half_w else 0.0
+    return math.hypot(ox, oy)
+
+
+def ball_overlap(robot, ball):
+    """The part of the robot the ball overlaps ("chassis", "back plate", "guide posts",
+    "roller"), or None: sim_soccer_validate_init's check (sim/soccer_world.c), the same
+    geometry. A ball in the dribbler's pocket may overlap the roller (by design)."""
+    dx, dy = ball.x - robot.x, ball.y - robot.y
+    c, s = math.cos(robot.phi), math.sin(robot.phi)
+    fx, fy = c * dx + s * dy, -s * dx + c * dy
+    r, tol = BALL_RADIUS, OVERLAP_TOL
+    off = soccer.DRIBBLER_OFFSET
+    cos_t = 1.0 - 2.0 * GUIDE_DEPTH_FRAC
+    reach = r + GUIDE_RADIUS + GUIDE_CLEARANCE
+    guide = (off - reach * cos_t, reach * math.sqrt(1.0 - cos_t * cos_t))
+    reach = r + ROLLER_RADIUS - ROLLER_PRELOAD_DEPTH
+    roller = (off - reach * math.sin(ROLLER_CONTACT_ANGLE),
+              r + reach * math.cos(ROLLER_CONTACT_ANGLE))
+    plate_face = off - r
+    if _rect_distance(fx, fy, -0.5 * CHASSIS_LENGTH, 0.5 * CHASSIS_LENGTH,
+                      0.5 * CHASSIS_WIDTH) < r - tol:
+        return "chassis"
+    if _rect_distance(fx, fy, plate_face - 0.01, plate_face, guide[1]) < r - tol:
+        return "back plate"
+    if math.hypot(fx - guide[0], abs(fy) - guide[1]) < r + GUIDE_RADIUS - tol:
+        return "guide posts"
+    ry = abs(fy) - 0.06 if abs(fy) > 0.06 else 0.0
+    gap = math.sqrt((fx - roller[0]) ** 2 + ry * ry + (r - roller[1]) ** 2)
+    fwd = fx - off
+    in_pocket = -HELD_BACK_TOL <= fwd <= HELD_FRONT_TOL and abs(fy) <= HELD_SIDE_TOL
+    if gap < r + ROLLER_RADIUS and not in_pocket:
+        return "roller"
+    return None
+
+
 def parse(obj, source="<memory>"):
     """Validate a decoded scenario object and return a Scenario."""
     if not isinstance(obj, dict):
@@ -171,14 +240,24 @@ def parse(obj, source="<memory>"):
     seed = r.integer("seed", 0, 2**63 - 1, default=0, required=False)
     robot = _field_pose(r, "robot", with_speed=True)
     ball = _field_pose(r, "ball", with_speed=False, with_heading=False)
+    part = ball_overlap(robot, ball)
+    if part is not None:
+        r.fail("ball", f"the ball at ({ball.x:g}, {ball.y:g}) overlaps the robot at "
+               f"({robot.x:g}, {robot.y:g}, phi {robot.phi:g}) (its {part}; radius "
+               f"{BALL_RADIUS:g} m, chassis {CHASSIS_LENGTH:g} m x {CHASSIS_WIDTH:g} m, "
+               f"dribbler point {soccer.DRIBBLER_OFFSET:g} m ahead); the simulator refuses "
+               "such a reset")
     goal = _field_pose(r, "goal", with_speed=False)
     max_time = r.number("max_time", 1.0, 600.0, default=60.0, required=False)
     p = r.child("profile", required=False)
     profile = Profile(
-        sensor_noise=p.number("sensor_noise", 0.0, 0.5, default=0.0, required=False),
-        actuation_delay=p.integer("actuation_delay", 0, 50, default=0, required=False),
-        wheel_slip=p.number("wheel_slip", 0.0, 0.9, default=0.0, required=False),
-        ball_rolling_friction=p.number("ball_rolling_friction", 0.0, 1.0, default=0.0,
+        sensor_noise=p.number("sensor_noise", 0.0, MAX_SENSOR_NOISE, default=0.0,
+                              required=False),
+        actuation_delay=p.integer("actuation_delay", 0, MAX_ACTUATION_DELAY, default=0,
+                                  required=False),
+        wheel_slip=p.number("wheel_slip", 0.0, MAX_WHEEL_SLIP, default=0.0, required=False),
+        ball_rolling_friction=p.number("ball_rolling_friction", 0.0,
+                                       MAX_BALL_ROLLING_FRICTION, default=0.0,
                                        required=False))
     p.no_unknown({"sensor_noise", "actuation_delay", "wheel_slip", "ball_rolling_friction"})
     task = None
