@@ -211,6 +211,8 @@ def _cmd_plan(args):
             planner.PlannerError) as exc:
         print(f"seamless: {exc}", file=sys.stderr)
         return 2
+    for o in res.anchored.overrides:
+        print(f"seamless: warning: {args.problem}: {o}", file=sys.stderr)
     out = plan_node.to_json(res)
     if args.json:
         print(json.dumps(out, indent=2))

@@ -60,6 +60,20 @@ class Anchored:
     problem: pddl.Problem     # objects, init from the belief, goal from the task
     text: str                 # the same as PDDL, for the planner
     symbols: dict             # name -> (x, y, phi, v)
+    overrides: tuple = ()     # Override: the problem file's facts the belief replaced
+
+
+@dataclass(frozen=True)
+class Override:
+    """The problem file's initial facts of a predicate the belief state decides, where the
+    belief says otherwise: the file's are dropped, the belief's planned from."""
+    predicate: str
+    problem: tuple            # the file's facts, as PDDL text, sorted
+    anchored: tuple           # the belief's
+
+    def __str__(self):
+        return (f"the problem's {' '.join(self.problem)} replaced by "
+                f"{' '.join(self.anchored) or 'nothing'} (from the belief state)")
 
 
 def _pose(obj, where, need_heading=True):
@@ -205,13 +219,20 @@ def anchor(problem, belief, symbols):
             raise AnchoringError(f"belief state: {k} is not finite")
     decided, facts, coords = fn(problem, belief, symbols)
     init = frozenset(a for a in problem.init if a.predicate not in decided) | facts
+    overrides = []
+    for pred in sorted(decided):
+        given = {a for a in problem.init if a.predicate == pred}
+        now = {a for a in facts if a.predicate == pred}
+        if given and given != now:
+            overrides.append(Override(pred, tuple(sorted(map(str, given))),
+                                      tuple(sorted(map(str, now)))))
     missing = sorted(n for n in problem.objects if n not in coords)
     if missing:
         raise AnchoringError(f"the world gives no coordinates for {missing[0]}")
     anchored = pddl.Problem(problem.name, problem.path, problem.domain, problem.objects,
                             problem.spelling, init, problem.goal)
     return Anchored(anchored, to_pddl(anchored),
-                    {n: coords[n] for n in sorted(problem.objects)})
+                    {n: coords[n] for n in sorted(problem.objects)}, tuple(overrides))
 
 
 def to_pddl(problem):

@@ -139,6 +139,9 @@ def to_json(res):
                         **dict(zip(bindings.COORDS, map(_num, res.anchored.symbols[n])))}
                     for n in names},
         "init": sorted(str(a) for a in res.problem.init),
+        "anchoring_overrides": [{"predicate": o.predicate, "problem": list(o.problem),
+                                 "anchored": list(o.anchored)}
+                                for o in res.anchored.overrides],
         "plan": [str(s) for s in res.steps],
         "causal_links": [],
         "orderings": [list(p) for p in res.causal.orderings],
@@ -234,6 +237,8 @@ class PlanNode:
             self.n_failed += 1
             self.log(f"plan node: epoch {req.epoch}: no plan: {e}")
             return
+        for o in res.anchored.overrides:
+            self.log(f"plan node: epoch {req.epoch}: {self.problem_path}: {o}")
         seq = req.epoch * 16 + n      # unique per epoch and attempt
         data = plan_message(res, seq, req.epoch, self.mode).encode()
         self.sent[req.epoch] = (seq, data)
