@@ -80,6 +80,18 @@ def _copy_domain(tmp_path, domain):
     (lambda j: j["operators"]["approachBall"]["params"]["xg"].update(arg="?ball"),
      "params.xg.arg: '?ball' is not a parameter of approachBall"),
     (lambda j: j.update(domain="football"), "domain: 'football' but"),
+    # issue 13: unknown fields everywhere, and a rule both free and const
+    (lambda j: j.update(operator={}), "soccer/bindings.json: operator: unknown field"),
+    (lambda j: j["operators"]["approachBall"].update(controler="goToPose"),
+     "operators.approachBall.controler: unknown field"),
+    (lambda j: j["links"][0].update(range={}), "links[0].range: unknown field"),
+    (lambda j: j["links"][0]["ranges"]["vtrag"].update(lo=0.1),
+     "links[0].ranges.vtrag.lo: unknown field"),
+    (lambda j: j["operators"]["approachBall"]["params"].update(
+        phig={"free": [0, 1], "const": 0.5}),
+     "operators.approachBall.params.phig: both \"free\" and \"const\""),
+    (lambda j: j.update(links={}), "links: expected a list"),
+    (lambda j: j["links"][0].update(ranges=[]), "links[0].ranges: expected an object"),
 ])
 def test_bad_table_names_the_field(tmp_path, edit, message):
     d = _copy_domain(tmp_path, "soccer")

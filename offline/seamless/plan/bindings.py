@@ -156,6 +156,8 @@ def _rule(spec, action, where):
     extra = sorted(set(spec) - known)
     if extra:
         raise BindingError(f"{where}: unknown field {extra[0]!r}")
+    if "free" in spec and "const" in spec:
+        raise BindingError(f"{where}: both \"free\" and \"const\": a parameter is either")
     arg = _arg_index(action, spec["arg"], where + ".arg") if "arg" in spec else -1
     coord = _coord(spec.get("coord", "x"), where + ".coord")
     end = {}
@@ -206,6 +208,21 @@ def load_file(path, domain_path):
             raise BindingError(f"{src}: {where}{key}: missing")
         return obj[key]
 
+    def only(obj, known, where):
+        """Refuses a key of obj (a dict) that is not in known."""
+        extra = sorted(set(obj) - set(known))
+        if extra:
+            raise BindingError(f"{src}: {where}{extra[0]}: unknown field (expected "
+                               f"{', '.join(sorted(known))})")
+
+    def of_type(value, kind, what, where):
+        if not isinstance(value, kind):
+            raise BindingError(f"{src}: {where}: expected {what}, got {value!r}")
+        return value
+
+    of_type(spec, dict, "a JSON object", "top level")
+    only(spec, {"format", "domain", "id", "about", "operators", "links"}, "")
+
     if need(spec, "format", "") != FORMAT:
         raise BindingError(f"{src}: format: expected {FORMAT!r}, got {spec['format']!r}")
     if need(spec, "domain", "") != domain.name:
@@ -216,7 +233,7 @@ def load_file(path, domain_path):
         raise BindingError(f"{src}: id: expected a positive integer, got {dom_id!r}")
     kinds = tuple(sorted(t for t in domain.types if t != "object"))
 
-    ops_spec = need(spec, "operators", "")
+    ops_spec = of_type(need(spec, "operators", ""), dict, "an object", "operators")
     names = sorted(ops_spec, key=str.lower)
     missing = sorted(set(a.name for a in domain.actions.values()) - set(ops_spec))
     if missing:
@@ -232,6 +249,8 @@ def load_file(path, domain_path):
         o = ops_spec[name]
         ctrl = need(o, "controller", f"operators.{name}.")
         params = need(o, "params", f"operators.{name}.")
+        only(o, {"controller", "params", "why"}, f"operators.{name}.")
+        of_type(params, dict, "an object", f"operators.{name}.params")
         if ctrl is None:
             if params:
                 raise BindingError(f"{where}.params: an operator without controller has none")
@@ -257,9 +276,13 @@ def load_file(path, domain_path):
 
     links = []
     seen = set()
-    for j, lk in enumerate(need(spec, "links", "")):
+    for j, lk in enumerate(of_type(need(spec, "links", ""), list, "a list", "links")):
         where = f"{src}: links[{j}]"
         cname = need(lk, "consumer", f"links[{j}].")
+        only(lk, {"consumer", "precondition", "ranges", "shared", "why"}, f"links[{j}].")
+        of_type(cname, str, "an operator name", f"links[{j}].consumer")
+        for key in ("ranges", "shared"):
+            of_type(need(lk, key, f"links[{j}]."), dict, "an object", f"links[{j}].{key}")
         if cname.lower() not in by_name:
             raise BindingError(f"{where}.consumer: unknown operator {cname!r}")
         op = by_name[cname.lower()]
@@ -282,6 +305,7 @@ def load_file(path, domain_path):
                                    f"({', '.join(PARAMS[N_START:])})")
             if not isinstance(r, dict) or "range" not in r:
                 raise BindingError(f"{w}: expected {{\"range\": [lo, hi], ...}}")
+            only(r, {"range", "arg", "coord", "why"}, f"links[{j}].ranges.{pname}.")
             lo, hi = _pair(r["range"], w + ".range")
             arg = _arg_index(action, r["arg"], w + ".arg") if "arg" in r else -1
             ranges.append(Range(k, lo, hi, arg, _coord(r.get("coord", "x"), w + ".coord")))
