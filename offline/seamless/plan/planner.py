@@ -163,16 +163,22 @@ def main(argv=None):
                     help="time every problem in offline/domains/ and print the medians")
     ap.add_argument("--runs", type=int, default=5, help="runs per problem for --bench")
     args = ap.parse_args(argv)
+    if args.bench and args.runs < 1:
+        ap.error(f"argument --runs: expected an integer >= 1, got {args.runs}")
     if args.bench:
         bench(args.runs)
         return 0
     if not (args.domain and args.problem):
         ap.error("give DOMAIN and PROBLEM, or --bench")
+    if not (math.isfinite(args.timeout) and args.timeout > 0):
+        ap.error(f"argument --timeout: expected a finite number of seconds > 0, got "
+                 f"{args.timeout:g}")
+    # The exit codes of `seamless plan`: 3 unsolvable, 2 bad input or planner failure.
     try:
         steps = plan(args.domain, args.problem, args.timeout)
     except (PddlError, PlannerError) as e:
         print(f"error: {e}", file=sys.stderr)
-        return 2 if isinstance(e, UnsolvableError) else 1
+        return 3 if isinstance(e, UnsolvableError) else 2
     for k, s in enumerate(steps, start=1):
         print(f"{k}: {s}")
     return 0
