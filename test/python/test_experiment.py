@@ -107,10 +107,13 @@ def tiny(tmp_path_factory):
 def test_refine_options_reach_every_runtime(tiny):
     res, _ = tiny
     assert res["runtime_refine_options"] == {"refine-evals": 1500, "refine-deadline-us": 20000}
+    checked = 0
     for e in res["episodes_detail"]:
         for m in ("greedy", "refined"):
             first = e[m]["actions"][0]
             assert first["refinement_evaluations"] == 1500 or first["refinement_deadline_hit"]
+            checked += 1
+    assert checked == 2 * EPISODES
 
 
 def test_refine_options_refused_before_anything_runs():
@@ -127,6 +130,7 @@ def test_json_structure(tiny):
     assert json.loads((out / "result.json").read_text()) == res
     table = res["table_ii"]
     ok = [e for e in res["episodes_detail"] if e["all_succeeded"]]
+    assert ok, "no episode in which every mode succeeded: the row checks below check nothing"
     assert table["n"] == len(ok) == EPISODES - res["failures"]["count"]
     for key in ("greedy_vs_refined", "default_vs_refined", "default_vs_greedy"):
         for field in ("n", "mean_base", "mean_new", "mean_improvement",
@@ -149,20 +153,32 @@ def test_json_structure(tiny):
 
 
 def test_oracle_runs_bounded_and_beats_nobody_it_saw(tiny):
+    """The oracle ran on exactly one episode (--oracle 1; the tiny experiment's episodes all
+    succeed, test_json_structure checks that), and every mode's choice is among its
+    candidates, found by its (phig, vtrag) rather than by a source label a grid point or
+    another mode's identical choice may have taken: so the three checks below always run."""
     res, _ = tiny
     o = res["oracle"]
-    assert o["k"] == 1 and len(o["episodes"]) <= 1
+    assert o["k"] == 1 and len(o["episodes"]) == 1
+    checked = 0
     for e in o["episodes"]:
         # 4 grid angles at one speed + the three modes' choices + one compass round (<= 4)
         assert e["evaluations"] <= 4 + 3 + 4
-        if e["usable"]:
-            # The modes' own choices are candidates: the oracle is never worse than them,
-            # and binding a mode's choice reproduces its execution (lock-step, seeded).
-            assert e["oracle"] <= min(e["greedy"], e["refined"], e["default"]) + 1e-9
-            cands = {c["source"]: c for c in e["candidates"]}
-            for m in experiment.MODES:
-                if m in cands:
-                    assert cands[m]["total_executed_duration"] == pytest.approx(e[m])
+        assert e["usable"]
+        # The modes' own choices are candidates: the oracle is never worse than them,
+        # and binding a mode's choice reproduces its execution (lock-step, seeded).
+        assert e["oracle"] <= min(e["greedy"], e["refined"], e["default"]) + 1e-9
+        detail = res["episodes_detail"][e["index"]]
+        for m in experiment.MODES:
+            free = detail[m]["free"]
+            match = [c for c in e["candidates"]
+                     if c["phig"] == pytest.approx(free["phig"], abs=1e-9)
+                     and c["vtrag"] == pytest.approx(free["vtrag"], abs=1e-9)]
+            assert len(match) == 1, (m, free, e["candidates"])
+            assert match[0]["success"]
+            assert match[0]["total_executed_duration"] == pytest.approx(e[m])
+            checked += 1
+    assert checked == len(experiment.MODES)
 
 
 def test_scenario_files_written_and_valid(tiny):
@@ -180,7 +196,7 @@ def test_figures_written(tiny):
     for name in ("figure1.png", "figure3.png"):
         data = (out / name).read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
-    assert all(fig["replay_matches"].values())
+    assert fig["replay_matches"] and all(fig["replay_matches"].values())
 
 
 def test_predictions_are_the_runtimes(tiny):
