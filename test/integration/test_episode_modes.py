@@ -51,14 +51,46 @@ def test_greedy_optimises_the_approach_alone(episodes):
     assert a["refinement"]["predicted_chosen"] == pytest.approx(a["predicted_duration"])
 
 
+def _approach_start(res):
+    """approachBall's measured start (dribbler point x, y, heading, speed), as executed."""
+    p = res["actions"][0]["params"]
+    return [p["x"], p["y"], p["phi"], p["vtra"]]
+
+
 def test_refined_predicts_a_shorter_chain_than_default_and_greedy(episodes):
-    ref = episodes["refined"]["actions"][0]["refinement"]["predicted_chosen"]
-    default = episodes["default"]["predicted_total_duration"]
-    assert ref < default
-    # Greedy's choice, scored for the whole chain, is what refined started from or worse:
-    # refined optimised the sum, greedy only its first term.
-    greedy = episodes["greedy"]["predicted_total_duration"]
-    assert ref <= greedy + 0.05  # the dribble's prediction starts from the measured state
+    """What docs/refinement.md ("Where the runtime refines") claims: refined chooses the free
+    values that minimise the predicted duration of the whole chain from the measured start;
+    greedy chooses them for the approach's own prediction. So, from the same measured start
+    and with the same models, greedy's choice predicts a chain at least as long as refined's:
+    asserted with no slack.
+
+    Both episodes start from the same reset in lock-step, so the measured start is the same
+    (asserted). Greedy's choice is scored for the whole chain here with the runtime's own
+    models (predict.py, the same C); the JSON's `predicted_total_duration` of greedy is not
+    that number: its dribble term is predicted from the state measured when the dribble
+    starts, after an approach executed with the models' error (why the old test needed 50 ms
+    of slack). The executed totals are not compared either: they differ from the predictions
+    by the models' error, in either direction."""
+    from seamless.domain import scenario, soccer
+    from seamless.learn import predict
+    from seamless.run import episode
+    ref, gre = episodes["refined"], episodes["greedy"]
+    start = _approach_start(ref)
+    assert _approach_start(gre) == start
+    sc = scenario.load(SCENARIO)
+    models = predict.Models()
+
+    def chain_prediction(res):
+        free = episode.free_values(res)
+        pa, pd = soccer.chain_params(start, (sc.ball.x, sc.ball.y),
+                                     (sc.goal.x, sc.goal.y, sc.goal.phi), free["phig"],
+                                     free["vtrag"])
+        return models.duration("approachBall", pa) + models.duration("dribbleBall", pd)
+
+    chosen = ref["actions"][0]["refinement"]["predicted_chosen"]
+    assert chain_prediction(ref) == pytest.approx(chosen, abs=1e-9)  # the runtime's own cost
+    assert chosen <= chain_prediction(gre)
+    assert chosen < episodes["default"]["predicted_total_duration"]
 
 
 def test_default_mode_reports_no_refinement(episodes):
