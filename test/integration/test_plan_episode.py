@@ -82,3 +82,27 @@ def test_bad_plans_are_refused_and_the_robot_stays_stopped():
         assert got["status"] == got["expected"], (case, got)
         assert got["moving_commands"] == 0, case       # stopped the whole time
     assert report["good_plan_moves"], report
+
+
+def test_planned_episode_with_a_negative_goal_x(tmp_path):
+    """Issue 13: the session passed `--goal -2.0,...` to the planner node, whose argparse read
+    it as an option, so every planned episode with a goal at negative x failed. The shipped
+    planned scenario mirrored in x (goal x < 0) must run and dribble to the mirrored goal."""
+    from conftest import run_cli
+    sc = json.loads((SCENARIOS / "plan" / "soccer_dribble.json").read_text())
+
+    def mirror_phi(phi):
+        return math.remainder(math.pi - phi, 2 * math.pi)
+    for k in ("robot", "ball", "goal"):
+        sc[k]["x"] = -sc[k]["x"]
+        if "phi" in sc[k]:
+            sc[k]["phi"] = mirror_phi(sc[k]["phi"])
+    assert sc["goal"]["x"] < 0
+    p = tmp_path / "mirrored.json"
+    p.write_text(json.dumps(sc))
+    r = run_cli("episode", p, "--mode", "default", "--json")
+    assert r.returncode == 0, r.stderr + r.stdout
+    res = json.loads(r.stdout)
+    assert res["success"] and res["plan"]["steps"] == ["approachBall", "dribbleBall"]
+    d = res["actions"][1]["params"]
+    assert (d["xg"], d["yg"]) == pytest.approx((sc["goal"]["x"], sc["goal"]["y"]), abs=1e-9)
