@@ -118,7 +118,9 @@ $(RT_BUILD)/san/test_bridge: $(RT_TEST_DIR)/test_bridge.c $(RT_TEST_DIR)/plant.c
 # The core must not reach the heap, print, or end the process: it runs in a controller's
 # fixed memory and reports through status codes and the log sink (docs/runtime.md). No
 # object may reference these symbols (operator new under its mangled names).
-RT_FORBIDDEN := malloc|calloc|realloc|free|_Znwm|_Znam|_ZnwmRKSt9nothrow_t|_ZnamRKSt9nothrow_t|printf|fprintf|puts|putchar|exit|abort
+# Also assert (glibc's __assert_fail), the fortified printf family (__printf_chk,
+# __fprintf_chk, __vsnprintf_chk, ...), _exit/_Exit/quick_exit, and the setjmp/longjmp family.
+RT_FORBIDDEN := malloc|calloc|realloc|free|_Znwm|_Znam|_ZnwmRKSt9nothrow_t|_ZnamRKSt9nothrow_t|v?f?printf|v?dprintf|puts|fputs|putchar|fputc|putc|fwrite|perror|exit|_exit|_Exit|quick_exit|abort|__assert_fail|__assert_perror_fail|__assert|__.*printf_chk|__.*printf|(_|__|sig|__sig)?setjmp|(_|__|sig)?longjmp|__longjmp_chk
 # sr_limit is not in the core, but keeps its rules all the same.
 check-runtime-heap: $(RT_CORE_OBJS) $(RT_LIMITS_OBJ)
 	@bad=$$(nm -u $(RT_CORE_OBJS) $(RT_LIMITS_OBJ) | awk '{print $$NF}' | grep -Ex '$(RT_FORBIDDEN)' | sort -u); \

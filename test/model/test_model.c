@@ -117,6 +117,44 @@ static void test_floor_at_zero(void **state)
     assert_true(r.duration == 0.0);
 }
 
+/* Finite coefficients and clamped features can still overflow to inf - inf: such a NaN
+ * prediction is infinitely slow (SR_MODEL_NAN_DURATION), never 0 s, so an optimiser that
+ * minimises the predicted duration never prefers it. */
+static void test_nan_is_infinitely_slow(void **state)
+{
+    (void)state;
+    static const sr_model_node_t leaf[1] = {{SR_MODEL_LEAF, -1, -1, 0, 0.0}};
+    static const double c[6] = {0.0, 1e300, -1e300, 0.0, 0.0, 0.0};
+    /* Features 0 and 1 pinned at 1e17 by their domain: every input clamps to it. */
+    static const double lo[5] = {1e17, 1e17, -1e17, -1e17, -1e17};
+    static const double hi[5] = {1e17, 1e17, 1e17, 1e17, 1e17};
+    sr_model_t m = model3();
+    m.nodes = leaf;
+    m.n_nodes = 1;
+    m.n_leaves = 1;
+    m.coef = c;
+    m.x_min = lo;
+    m.x_max = hi;
+    assert_int_equal(sr_model_validate(&m), SR_OK);
+    const double x[5] = {1e17, 1e17, 0.0, 0.0, 0.0};
+    double y;
+    assert_int_equal(sr_model_tree_eval(&m, x, &y), SR_OK);
+    assert_true(y != y); /* NaN: the raw leaf: 1e300 * 1e17 - 1e300 * 1e17 = inf - inf */
+    const double p[8] = {0.0, 0.0, 0.0, 0.5, 1.0, 0.0, 0.0, 0.5};
+    sr_model_result_t r = {-1.0, 0u};
+    assert_int_equal(sr_model_predict_one(&m, p, 8, &r), SR_OK);
+    assert_true(r.duration == r.duration); /* not NaN */
+    assert_true(r.duration == SR_MODEL_NAN_DURATION);
+    /* Slower than any finite prediction of the ordinary table, on the same or any input. */
+    const sr_model_t ok = model3();
+    const double far[8] = {0.0, 0.0, 0.0, 2.0, 8.0, 0.0, 0.0, 2.0};
+    sr_model_result_t rf;
+    assert_int_equal(sr_model_predict_one(&ok, p, 8, &rf), SR_OK);
+    assert_true(rf.duration < r.duration);
+    assert_int_equal(sr_model_predict_one(&ok, far, 8, &rf), SR_OK);
+    assert_true(rf.duration < r.duration);
+}
+
 static void test_predict_refuses(void **state)
 {
     (void)state;
@@ -260,6 +298,7 @@ int main(void)
         cmocka_unit_test(test_order_of_additions),
         cmocka_unit_test(test_predict_clamps_and_flags),
         cmocka_unit_test(test_floor_at_zero),
+        cmocka_unit_test(test_nan_is_infinitely_slow),
         cmocka_unit_test(test_predict_refuses),
         cmocka_unit_test(test_validate),
         cmocka_unit_test(test_registry),

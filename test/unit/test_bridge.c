@@ -1173,6 +1173,235 @@ static void test_arm_stale(void **state)
     assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_IDLE);
 }
 
+/* ---- the input checks (issue 13, item 4) ------------------------------------------------ */
+
+static sr_status handle_state_msg(const srmsg_state_t *m, int64_t wall)
+{
+    const int n = encode_state(m);
+    return sr_bridge_handle(&bridge, "SR_STATE_t1", buf, (size_t)n, wall);
+}
+
+/* A bridge running chain (1, epoch 3) from a_state(0, 3) at wall 0. */
+static void running_bridge(void)
+{
+    memset(&sink, 0, sizeof sink);
+    assert_int_equal(sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, 0), SR_OK);
+    const int n = encode_chain(1, 3);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, 0), SR_OK);
+    const srmsg_state_t m = a_state(0, 3);
+    send_state(&m, 0);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+}
+
+/* state_t.domain: anything but DOMAIN_SOCCER is dropped (counted), never answered, never
+ * starts or drives a chain; an arm state on the soccer channel does not decode. */
+static void test_state_domain_checked(void **state)
+{
+    (void)state;
+    srmsg_state_t m = a_state(2, 7);
+    sr_bridge_state_msg_t out;
+    for (int d = -128; d < 128; ++d) {
+        m.domain = (int8_t)d;
+        const sr_status st = sr_bridge_decode_state(buf, (size_t)encode_state(&m), &out);
+        assert_int_equal(st, d == SRMSG_STATE_T_DOMAIN_SOCCER ? SR_OK : SR_E_DOMAIN);
+    }
+    /* A chain waits (READY) for epoch 3: a state of epoch 3 with domain 0 must not start it. */
+    memset(&sink, 0, sizeof sink);
+    assert_int_equal(sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, 0), SR_OK);
+    int n = encode_chain(1, 3);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, 0), SR_OK);
+    m = a_state(0, 3);
+    m.domain = 0;
+    assert_int_equal(handle_state_msg(&m, 1000), SR_E_DOMAIN);
+    m.domain = 2;
+    assert_int_equal(handle_state_msg(&m, 2000), SR_E_DOMAIN);
+    assert_int_equal(bridge.n_malformed, 2);
+    assert_int_equal(bridge.n_state, 0);
+    assert_int_equal(sink.n_cmd, 0);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    /* An arm state on SR_STATE: another type. */
+    const arm_t a = arm_at(0.1, 0.2);
+    const srmsg_arm_state_t arm = an_arm_state(0, 3, &a);
+    n = encode_arm_state(&arm);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_STATE_t1", buf, (size_t)n, 3000), SR_E_DECODE);
+    assert_int_equal(bridge.n_malformed, 3);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_READY);
+    /* While running: a foreign-domain state of the chain's epoch is dropped, no command. */
+    running_bridge();
+    const int cmds = sink.n_cmd;
+    m = a_state(1, 3);
+    m.domain = 0;
+    assert_int_equal(handle_state_msg(&m, 10000), SR_E_DOMAIN);
+    assert_int_equal(sink.n_cmd, cmds);
+    assert_int_equal(bridge.n_malformed, 1);
+    assert_int_equal(bridge.last_tick, 0);
+    /* The drop is reported in the next status (sooner than 1 Hz). */
+    sr_bridge_poll(&bridge, 10000 + SR_CONTROL_PERIOD_US);
+    assert_int_equal(sink.status.n_malformed, 1);
+}
+
+/* A negative tick is dropped (counted), never answered with a motion command. */
+static void test_negative_tick_dropped(void **state)
+{
+    (void)state;
+    running_bridge();
+    const int cmds = sink.n_cmd;
+    const int64_t ticks[] = {-1, -2, INT64_MIN};
+    for (int i = 0; i < 3; ++i) {
+        srmsg_state_t m = a_state(1, 3);
+        m.tick = ticks[i];
+        assert_int_equal(handle_state_msg(&m, 1000 * (i + 1)), SR_E_TICK);
+    }
+    assert_int_equal(sink.n_cmd, cmds);
+    assert_int_equal(bridge.n_malformed, 3);
+    assert_int_equal(bridge.n_state, 1);
+    /* Idle, too: no zero either (a dropped state gets no answer). */
+    memset(&sink, 0, sizeof sink);
+    sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, 0);
+    srmsg_state_t m = a_state(0, 1);
+    m.tick = -1;
+    assert_int_equal(handle_state_msg(&m, 0), SR_E_TICK);
+    assert_int_equal(sink.n_cmd, 0);
+    /* The arm's decoder too. */
+    const arm_t a = arm_at(0.0, 0.0);
+    srmsg_arm_state_t arm = an_arm_state(0, 3, &a);
+    arm.tick = -1;
+    sr_bridge_arm_state_msg_t out;
+    assert_int_equal(sr_bridge_decode_arm_state(buf, (size_t)encode_arm_state(&arm), &out),
+                     SR_E_TICK);
+}
+
+/* The epoch first: while chain (1, 3) runs, states of epoch 4 get zero but feed neither the
+ * watchdog nor the clock, and do not end STALE. */
+static void test_other_epoch_not_taken(void **state)
+{
+    (void)state;
+    running_bridge();
+    const int64_t clock0 = bridge.plant_time.now_us;
+    const int64_t n_state = bridge.n_state;
+    int64_t wall = 0;
+    for (int k = 0; k < 10; ++k) {
+        wall += 5000;
+        srmsg_state_t m = a_state(k, 4);
+        m.utime = 999999999 + k; /* would move the clock far ahead */
+        const int before = sink.n_cmd;
+        assert_int_equal(handle_state_msg(&m, wall), SR_OK);
+        assert_int_equal(sink.n_cmd, before + 1);
+        assert_true(sink.cmd.epoch == 4 && sink.cmd.tick == k && sink.cmd.v == 0.0 &&
+                    sink.cmd.omega == 0.0);
+        sr_bridge_poll(&bridge, wall);
+    }
+    assert_int_equal(bridge.plant_time.now_us, clock0);
+    assert_int_equal(bridge.n_state, n_state);
+    assert_int_equal(bridge.n_state_other_epoch, 10);
+    assert_int_equal(bridge.n_malformed, 0);
+    /* The watchdog saw no state of epoch 3 for 50 ms: stale, stopped. */
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_STALE);
+    assert_int_equal(bridge.n_stale, 1);
+    srmsg_state_t m = a_state(10, 4);
+    assert_int_equal(handle_state_msg(&m, wall + 1000), SR_OK);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_STALE);
+    /* A state of epoch 3 ends it. */
+    m = a_state(1, 3);
+    assert_int_equal(handle_state_msg(&m, wall + 2000), SR_OK);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    assert_int_equal(bridge.plant_time.now_us, m.utime);
+    assert_true(sink.cmd.epoch == 3 && sink.cmd.tick == 1);
+}
+
+/* utime monotonic per epoch: an older state of the same epoch is dropped (counted) and
+ * does not rewind the clock; the same utime again is taken; a new epoch restarts it. */
+static void test_utime_monotonic_per_epoch(void **state)
+{
+    (void)state;
+    running_bridge();
+    srmsg_state_t m = a_state(5, 3);
+    assert_int_equal(handle_state_msg(&m, 1000), SR_OK);
+    const int64_t t5 = bridge.plant_time.now_us;
+    assert_int_equal(t5, m.utime);
+    const int cmds = sink.n_cmd;
+    m = a_state(6, 3);
+    m.utime = t5 - 1;
+    assert_int_equal(handle_state_msg(&m, 2000), SR_E_TIME_BACK);
+    m.utime = INT64_MIN;
+    assert_int_equal(handle_state_msg(&m, 3000), SR_E_TIME_BACK);
+    assert_int_equal(bridge.plant_time.now_us, t5);
+    assert_int_equal(sink.n_cmd, cmds);
+    assert_int_equal(bridge.n_malformed, 2);
+    assert_int_equal(bridge.n_state_time_back, 2);
+    assert_int_equal(bridge.last_tick, 5);
+    m.utime = t5; /* the same time: taken (a frozen clock is not a rewind) */
+    assert_int_equal(handle_state_msg(&m, 4000), SR_OK);
+    assert_int_equal(sink.n_cmd, cmds + 1);
+    /* Another chain, a new episode whose clock starts at 0: restarted, not refused. */
+    const int n = encode_chain(2, 8);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, 5000), SR_OK);
+    m = a_state(0, 8);
+    m.utime = 0;
+    assert_int_equal(handle_state_msg(&m, 6000), SR_OK);
+    assert_int_equal(bridge.plant_time.now_us, 0);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    /* The arm bridge checks the same. */
+    memset(&arm_sink, 0, sizeof arm_sink);
+    assert_int_equal(sr_bridge_init_domain(&bridge, SR_BRIDGE_ARM, "_t1", arm_sink_publish,
+                                           &arm_sink, NULL, 0), SR_OK);
+    const arm_t a = arm_at(0.0, 0.0);
+    srmsg_arm_state_t arm = an_arm_state(3, 2, &a);
+    assert_int_equal(send_arm_state(&arm, 0), SR_OK);
+    arm.tick = 4;
+    arm.utime -= 1;
+    assert_int_equal(send_arm_state(&arm, 1000), SR_E_TIME_BACK);
+    assert_int_equal(arm_sink.n_cmd, 1);
+    assert_int_equal(bridge.n_malformed, 1);
+    assert_int_equal(bridge.plant_time.now_us, 30000);
+}
+
+/* A plant time that stands still does not keep an action alive: the 30 s limit holds in
+ * ticks of the control period too. */
+static void test_frozen_utime_times_out(void **state)
+{
+    (void)state;
+    running_bridge(); /* the robot never moves: approachBall never ends by itself */
+    const int64_t limit_ticks = (int64_t)(SR_ACTION_TIME_LIMIT_S / 0.01);
+    int64_t failed_at = -1;
+    for (int64_t k = 1; k <= limit_ticks + 2 && failed_at < 0; ++k) {
+        srmsg_state_t m = a_state(k, 3);
+        m.utime = a_state(0, 3).utime; /* frozen */
+        assert_int_equal(handle_state_msg(&m, k * 10000), SR_OK);
+        if (bridge.state == SRMSG_RUNTIME_STATUS_T_STATE_FAILED)
+            failed_at = k;
+    }
+    assert_true(failed_at >= limit_ticks && failed_at <= limit_ticks + 1);
+    assert_int_equal(bridge.last_status, SR_E_TIMEOUT);
+    assert_int_equal(sink.n_exec, 1);
+    assert_int_equal(sink.exec[0].status, SR_E_TIMEOUT);
+    srmsg_exec_event_t_decode_cleanup(&sink.exec[0]);
+}
+
+/* Crafted plant times and ticks: differences saturate (the ASan + UBSan build of this test
+ * traps on an overflow), and the action fails at once instead of running on. */
+static void test_extreme_times_do_not_overflow(void **state)
+{
+    (void)state;
+    memset(&sink, 0, sizeof sink);
+    sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, 0);
+    int n = encode_chain(1, 3);
+    sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, 0);
+    srmsg_state_t m = a_state(0, 3);
+    m.utime = INT64_MIN;
+    assert_int_equal(handle_state_msg(&m, 0), SR_OK);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    m = a_state(1, 3);
+    m.tick = INT64_MAX;
+    m.utime = INT64_MAX;
+    assert_int_equal(handle_state_msg(&m, 10000), SR_OK);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_FAILED);
+    assert_int_equal(bridge.last_status, SR_E_TIMEOUT);
+    assert_int_equal(sink.n_exec, 1);
+    assert_true(sink.exec[0].executed_duration > 1e15 && isfinite(sink.exec[0].executed_duration));
+    srmsg_exec_event_t_decode_cleanup(&sink.exec[0]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1188,6 +1417,12 @@ int main(void)
         cmocka_unit_test(test_decode_arm_state),
         cmocka_unit_test(test_arm_protocol),
         cmocka_unit_test(test_arm_stale),
+        cmocka_unit_test(test_state_domain_checked),
+        cmocka_unit_test(test_negative_tick_dropped),
+        cmocka_unit_test(test_other_epoch_not_taken),
+        cmocka_unit_test(test_utime_monotonic_per_epoch),
+        cmocka_unit_test(test_frozen_utime_times_out),
+        cmocka_unit_test(test_extreme_times_do_not_overflow),
     };
     return cmocka_run_group_tests_name("bridge", tests, setup_bindings, NULL);
 }

@@ -111,6 +111,14 @@ typedef struct {
     int32_t last_status;
     int64_t n_state, n_chain, n_malformed, n_stale, n_publish_failed;
     int64_t n_malformed_reported; /* n_malformed in the last status published */
+    /* The input checks (docs/protocol.md): states of another epoch while a chain ran
+     * (answered with zero, not taken), states dropped because their utime went back within
+     * their epoch (also in n_malformed). */
+    int64_t n_state_other_epoch, n_state_time_back;
+    bool have_clock;               /* a state was taken: clock_epoch, clock_utime hold */
+    int32_t clock_epoch;           /* the epoch of the last state taken */
+    int64_t clock_utime;           /* ... and its utime */
+    bool last_state_taken;         /* last_state was taken (not of another epoch) */
 
     int64_t wall_last_state_us, wall_last_status_us, wall_last_stop_us;
     uint8_t tx[SR_BRIDGE_TX_MAX];
@@ -144,15 +152,19 @@ sr_status sr_bridge_set_bindings(sr_bridge_t *bridge, const sr_plan_registry_t *
 sr_status sr_bridge_set_await_plan(sr_bridge_t *bridge, bool on);
 
 /* One received message. Unknown channels are ignored; anything that fails to decode is
- * counted in n_malformed and dropped. Returns the decode/validation status. */
+ * counted in n_malformed and dropped, as is a state of another domain, with a negative tick,
+ * or older (utime) than the last state taken of its epoch; the epoch is checked first:
+ * while a chain runs, a state of another epoch is answered with zero speed and not taken
+ * (n_state_other_epoch). Returns the decode/validation status. */
 sr_status sr_bridge_handle(sr_bridge_t *bridge, const char *channel, const void *buf,
                            size_t len, int64_t wall_us);
 
 /* Periodic work; call at least once per control period. */
 sr_status sr_bridge_poll(sr_bridge_t *bridge, int64_t wall_us);
 
-/* The decoders, socket-free. State, arm state: SR_E_DECODE, or SR_E_NOT_FINITE for NaN/inf
- * in any field.
+/* The decoders, socket-free. State, arm state: SR_E_DECODE, SR_E_DOMAIN for a state_t whose
+ * domain is not DOMAIN_SOCCER, SR_E_TICK for a negative tick, or SR_E_NOT_FINITE for
+ * NaN/inf in any field.
  * Chain: SR_E_DECODE, or the status of sr_chain_validate / sr_chain_fill.
  * Plan: SR_E_DECODE (truncated, trailing bytes, another type) or SR_OK; the counts are
  * copied as sent and only the entries inside the arrays are read, so sr_plan_instantiate

@@ -11,7 +11,7 @@
  *   y = c0; y += c[i+1] * x[i] for i = 0..n-1         (in this order: the Python
  *                                                      predict adds in the same order, so
  *                                                      both agree bit for bit)
- *   duration = max(y, 0)
+ *   duration = max(y, 0), and SR_MODEL_NAN_DURATION for a NaN y
  *
  * Leaves hold one linear model each, M5 smoothing already folded in. Nodes are in preorder
  * (children after their parent, the left child next), which sr_model_validate checks, so a
@@ -36,6 +36,9 @@ extern "C" {
 #define SR_MODEL_MAX_TYPES 16   /* action types 0..15 have a registry slot */
 #define SR_MODEL_MAX_NODES 4096 /* largest tree sr_model_validate accepts */
 #define SR_MODEL_LEAF (-1)      /* sr_model_node_t.feature of a leaf */
+/* The duration of a NaN prediction [s]: infinitely slow for an optimiser (finite, so that
+ * sums and differences of costs stay ordered), never a free lunch. */
+#define SR_MODEL_NAN_DURATION 1e9
 
 /* One tree node. Inner: go left when x[feature] <= threshold. Leaf: feature is
  * SR_MODEL_LEAF and leaf indexes the coefficient rows. */

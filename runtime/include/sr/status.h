@@ -44,7 +44,10 @@ extern "C" {
     X(SR_E_JOINT_LIMIT,  -26, "the solution lies outside the joint limits")               \
     X(SR_E_SINGULAR,     -27, "singular pose: the Jacobian has (nearly) lost rank")  \
     X(SR_E_RAMP_INFEASIBLE, -28, "no ramp profile reaches the way-point at its velocity, or the joints cannot arrive together") \
-    X(SR_E_LIMIT,        -29, "a speed or acceleration beyond the robot's limit")
+    X(SR_E_LIMIT,        -29, "a speed or acceleration beyond the robot's limit")             \
+    X(SR_E_DOMAIN,       -30, "a state of another domain (state_t.domain)")                 \
+    X(SR_E_TICK,         -31, "a state with a negative tick")                               \
+    X(SR_E_TIME_BACK,    -32, "a state older than the last accepted one of its epoch (utime went back)")
 
 #define SR_STATUS_ENUM_(name, value, text) name = (value),
 typedef enum { SR_STATUS_LIST(SR_STATUS_ENUM_) } sr_status;

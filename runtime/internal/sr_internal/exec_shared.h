@@ -42,10 +42,24 @@ sr_status sr_exec_action_params_(sr_exec_refiner_t *r, sr_chain_t *chain, int32_
                                  const double start[SR_ACTIONS_N_START], const sr_log_t *log,
                                  double params[SR_MAX_PARAMS_PER_ACTION]);
 
-/* How the current action stands after its controller's step returned `ctl` at now_us:
- * SR_OK running, SR_DONE its post-condition held, else why it failed: ctl's failure, or
- * SR_E_TIMEOUT when it still runs more than time_limit_s after start_us. */
+/* a - b, saturated to the int64 range instead of overflowing (the operands come from
+ * messages: plant time and ticks). */
+static inline int64_t sr_sat_sub_i64_(int64_t a, int64_t b)
+{
+    if (b < 0 && a > INT64_MAX + b)
+        return INT64_MAX;
+    if (b > 0 && a < INT64_MIN + b)
+        return INT64_MIN;
+    return a - b;
+}
+
+/* How the current action stands after its controller's step returned `ctl` at now_us, on
+ * tick `tick`: SR_OK running, SR_DONE its post-condition held, else why it failed: ctl's
+ * failure, or SR_E_TIMEOUT when it still runs more than time_limit_s after start_us, or
+ * more than time_limit_s worth of control periods dt after start_tick (so a plant time that
+ * stands still cannot keep an action alive). Differences saturate, never overflow. */
 sr_status sr_exec_action_outcome_(sr_status ctl, int64_t now_us, int64_t start_us,
+                                  int64_t tick, int64_t start_tick, double dt,
                                   double time_limit_s);
 
 /* The end of the chain (state SR_EXEC_DONE, logged as done_msg) or its failure

@@ -324,7 +324,7 @@ sr_status sr_arm_exec_step(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s, i
         sr_arm_exec_cmd_t out;
         const sr_status st = sr_exec_action_outcome_(
             sr_reach_step(&exec->ctl, s->q, s->qdot, exec->cfg.dt, out.torque), now,
-            exec->start_us, exec->cfg.action_time_limit);
+            exec->start_us, tick, exec->start_tick, exec->cfg.dt, exec->cfg.action_time_limit);
         if (st == SR_OK) {
             *cmd = out;
             exec->last_cmd = out;

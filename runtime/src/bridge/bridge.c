@@ -80,6 +80,10 @@ sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_ms
         !decoded_whole(srmsg_state_t_decode(buf, 0, (int)len, &rx_state), len))
         return SR_E_DECODE;
     const srmsg_state_t *m = &rx_state;
+    if (m->domain != SRMSG_STATE_T_DOMAIN_SOCCER)
+        return SR_E_DOMAIN;
+    if (m->tick < 0)
+        return SR_E_TICK;
     out->utime = m->utime;
     out->tick = m->tick;
     out->epoch = m->epoch;
@@ -100,6 +104,8 @@ sr_status sr_bridge_decode_arm_state(const void *buf, size_t len, sr_bridge_arm_
         !decoded_whole(srmsg_arm_state_t_decode(buf, 0, (int)len, &rx_arm_state), len))
         return SR_E_DECODE;
     const srmsg_arm_state_t *m = &rx_arm_state;
+    if (m->tick < 0)
+        return SR_E_TICK;
     out->utime = m->utime;
     out->tick = m->tick;
     out->epoch = m->epoch;
@@ -470,6 +476,11 @@ sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suff
     b->last_tick = -1;
     b->last_status = SR_OK;
     b->n_state = b->n_chain = b->n_malformed = b->n_stale = b->n_publish_failed = 0;
+    b->n_state_other_epoch = b->n_state_time_back = 0;
+    b->have_clock = false;
+    b->clock_epoch = -1;
+    b->clock_utime = 0;
+    b->last_state_taken = false;
     b->wall_last_state_us = wall_us;
     b->wall_last_stop_us = wall_us;
     b->await_plan = false;
@@ -537,15 +548,58 @@ static sr_status dropped(sr_bridge_t *b, sr_status st, const char *what)
     return st;
 }
 
-/* An accepted state, of `tick` at plant time utime: counted, and the core's clock. */
-static void take_state(sr_bridge_t *b, int64_t utime, int64_t tick, int64_t wall_us)
+/* Whether a chain runs (RUNNING, or STALE waiting for its states). */
+static bool chain_running(const sr_bridge_t *b)
+{
+    return b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING
+        || b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE;
+}
+
+/* The epoch, checked first: while a chain runs, a state of another epoch is not taken (it
+ * feeds neither the stale-input watchdog nor the clock, and does not end STALE); it is only
+ * answered with zero speed (docs/protocol.md). */
+static bool of_other_epoch(const sr_bridge_t *b, int32_t epoch)
+{
+    return chain_running(b) && epoch != b->chain_epoch;
+}
+
+/* Plant time is monotonic within an epoch: a state older than the last one taken of its
+ * epoch would rewind the clock. */
+static bool time_went_back(const sr_bridge_t *b, int32_t epoch, int64_t utime)
+{
+    return b->have_clock && epoch == b->clock_epoch && utime < b->clock_utime;
+}
+
+/* An accepted state of `epoch` and `tick` at plant time utime: counted, the watchdog, and
+ * the core's clock (restarted by the first state of another epoch: a new episode). */
+static void take_state(sr_bridge_t *b, int32_t epoch, int64_t utime, int64_t tick,
+                       int64_t wall_us)
 {
     b->n_state++;
     b->last_tick = tick;
     b->wall_last_state_us = wall_us;
-    /* Plant time drives the core; a clock that went back (a new episode) restarts it. */
-    if (sr_clock_manual_set(&b->plant_time, utime) != SR_OK)
+    if (!b->have_clock || epoch != b->clock_epoch ||
+        sr_clock_manual_set(&b->plant_time, utime) != SR_OK)
         b->plant_time.now_us = utime;
+    b->have_clock = true;
+    b->clock_epoch = epoch;
+    b->clock_utime = utime;
+}
+
+/* The checks of a decoded state before anything of it is taken: SR_OK to take it,
+ * SR_DONE for a state of another epoch while a chain runs (answered, not taken), else
+ * the state is dropped (counted in n_malformed). */
+static sr_status screen_state(sr_bridge_t *b, int32_t epoch, int64_t utime)
+{
+    if (of_other_epoch(b, epoch)) {
+        b->n_state_other_epoch++;
+        return SR_DONE;
+    }
+    if (time_went_back(b, epoch, utime)) {
+        b->n_state_time_back++;
+        return SR_E_TIME_BACK;
+    }
+    return SR_OK;
 }
 
 /* Whether the chain answers an accepted state of `epoch`: states come again (STALE ends),
@@ -553,7 +607,7 @@ static void take_state(sr_bridge_t *b, int64_t utime, int64_t tick, int64_t wall
 static bool chain_runs_on(sr_bridge_t *b, int32_t epoch, int64_t wall_us)
 {
     const bool ours = epoch == b->chain_epoch;
-    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
+    if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE && ours)
         set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
     if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_READY && ours)
         set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
@@ -672,11 +726,21 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
     sr_bridge_state_msg_t m;
     const sr_status st = sr_bridge_decode_state(buf, len, &m);
     if (st != SR_OK)
-        return dropped(b, st, "bridge: state dropped (malformed or not finite)");
-    take_state(b, m.utime, m.tick, wall_us);
+        return dropped(b, st, "bridge: state dropped (malformed, not finite, another "
+                              "domain or a negative tick)");
+    const sr_status sc = screen_state(b, m.epoch, m.utime);
+    if (SR_FAILED(sc))
+        return dropped(b, sc, "bridge: state dropped (utime older than its epoch's last)");
+    /* The latest state as received, for plans and their requests (of any epoch). */
     b->last_state = m;
     b->have_state = true;
+    b->last_state_taken = sc == SR_OK;
     rx_last_state = rx_state;
+    if (sc == SR_DONE) {
+        answer_state(b, &m, wall_us); /* zero: the running chain is of another epoch */
+        return SR_OK;
+    }
+    take_state(b, m.epoch, m.utime, m.tick, wall_us);
 
     /* A plan that came before any state of its epoch is made from this one. */
     if (b->plan_pending && m.epoch == b->pending.epoch)
@@ -710,8 +774,13 @@ static sr_status handle_arm_state(sr_bridge_t *b, const void *buf, size_t len, i
     sr_bridge_arm_state_msg_t m;
     const sr_status st = sr_bridge_decode_arm_state(buf, len, &m);
     if (st != SR_OK)
-        return dropped(b, st, "bridge: arm state dropped (malformed or not finite)");
-    take_state(b, m.utime, m.tick, wall_us);
+        return dropped(b, st, "bridge: arm state dropped (malformed, not finite or a "
+                              "negative tick)");
+    const sr_status sc = screen_state(b, m.epoch, m.utime);
+    if (SR_FAILED(sc))
+        return dropped(b, sc, "bridge: arm state dropped (utime older than its epoch's last)");
+    if (sc == SR_OK)
+        take_state(b, m.epoch, m.utime, m.tick, wall_us);
     answer_arm_state(b, &m, wall_us);
     return SR_OK;
 }
@@ -756,6 +825,13 @@ static sr_status handle_plan(sr_bridge_t *b, const void *buf, size_t len, int64_
     if (b->have_state && b->last_state.epoch == p->epoch) {
         const bool answered = b->last_state_running;
         const sr_status st = load_plan(b, p, &b->last_state.state, wall_us);
+        /* A state that came while a chain of another epoch ran was not taken: the new
+         * chain runs on it, so it is taken now (its clock, the watchdog). */
+        if (st == SR_OK && !b->last_state_taken) {
+            take_state(b, b->last_state.epoch, b->last_state.utime, b->last_state.tick,
+                       wall_us);
+            b->last_state_taken = true;
+        }
         /* The latest state got a stop (or zero) while the plan was made: answer it again
          * from the new chain, so a lock-stepped plant moves on. A state a running chain
          * answered already is not answered twice: the new chain starts on the next. */
@@ -800,8 +876,7 @@ sr_status sr_bridge_poll(sr_bridge_t *b, int64_t wall_us)
     if (b == NULL)
         return SR_E_ARG;
     const int64_t period = SR_CONTROL_PERIOD_US;
-    const bool running = b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING
-                      || b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE;
+    const bool running = chain_running(b);
     if (running && wall_us - b->wall_last_state_us >= SR_STALE_US) {
         if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_RUNNING) {
             b->n_stale++;

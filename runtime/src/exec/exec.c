@@ -143,7 +143,8 @@ sr_status sr_exec_step(sr_exec_t *exec, const sr_actions_state_t *s, int64_t tic
     for (int32_t pass = 0; pass <= exec->chain.n_actions; ++pass) {
         sr_actions_cmd_t out;
         const sr_status st = sr_exec_action_outcome_(sr_actions_step(&exec->ctl, s, &out), now,
-                                                     exec->start_us, exec->cfg.action_time_limit);
+                                                     exec->start_us, tick, exec->start_tick,
+                                                     exec->cfg.dt, exec->cfg.action_time_limit);
         if (st == SR_OK) {
             *cmd = out;
             exec->last_cmd = out;

@@ -91,12 +91,18 @@ sr_status sr_exec_action_params_(sr_exec_refiner_t *r, sr_chain_t *chain, int32_
 }
 
 sr_status sr_exec_action_outcome_(sr_status ctl, int64_t now_us, int64_t start_us,
+                                  int64_t tick, int64_t start_tick, double dt,
                                   double time_limit_s)
 {
     if (ctl != SR_OK)
         return ctl;
     const double limit_us = time_limit_s * 1e6;
-    return (double)(now_us - start_us) > limit_us ? SR_E_TIMEOUT : SR_OK;
+    if ((double)sr_sat_sub_i64_(now_us, start_us) > limit_us)
+        return SR_E_TIMEOUT;
+    /* The same limit in ticks: plant time frozen (or sent wrong) does not stop it. */
+    if (dt > 0.0 && (double)sr_sat_sub_i64_(tick, start_tick) * dt > time_limit_s)
+        return SR_E_TIMEOUT;
+    return SR_OK;
 }
 
 sr_status sr_exec_chain_end_(const sr_log_t *log, sr_exec_state state, sr_status status,
@@ -121,7 +127,7 @@ void sr_exec_emit_(const sr_exec_action_view_t *a, int64_t end_tick, int64_t end
         .name = sr_actions_name(act->type),
         .n_params = act->n_params,
         .predicted_duration = a->predicted,
-        .executed_duration = (double)(end_tick - a->start_tick) * a->dt,
+        .executed_duration = (double)sr_sat_sub_i64_(end_tick, a->start_tick) * a->dt,
         .start_tick = a->start_tick,
         .end_tick = end_tick,
         .start_us = a->start_us,

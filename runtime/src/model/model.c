@@ -105,8 +105,9 @@ sr_status sr_model_predict_one(const sr_model_t *m, const double *params, int32_
     }
     const double y = tree_eval_(m, x);
     /* A linear leaf can dip below zero at a corner of its cell; a negative duration would
-     * be a free lunch for the refinement's optimiser. */
-    out->duration = y > 0.0 ? y : 0.0;
+     * be a free lunch for the refinement's optimiser. A NaN (unreachable from validated
+     * tables and finite features, but never 0 s) is infinitely slow. */
+    out->duration = isnan(y) ? SR_MODEL_NAN_DURATION : (y > 0.0 ? y : 0.0);
     out->clamped_mask = mask;
     return SR_OK;
 }
