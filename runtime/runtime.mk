@@ -126,6 +126,23 @@ check-runtime-heap: $(RT_CORE_OBJS) $(RT_LIMITS_OBJ)
 	@bad=$$(nm -u $(RT_CORE_OBJS) $(RT_LIMITS_OBJ) | awk '{print $$NF}' | grep -Ex '$(RT_FORBIDDEN)' | sort -u); \
 	if [ -n "$$bad" ]; then echo "check-runtime-heap: FAIL, the core references:" $$bad; exit 1; fi; \
 	echo "check-runtime-heap: ok, no heap/stdio/exit symbols in $(words $(RT_CORE_OBJS)) core objects and the limits"
+	@$(MAKE) --no-print-directory check-runtime-heap-probe
+
+# The check itself: the probe references assert, the fortified printf family, _exit, _Exit,
+# setjmp/longjmp, abort, exit and the heap; each must be caught.
+RT_PROBE_OBJ := $(RT_BUILD)/probe/forbidden_probe.o
+RT_PROBE_EXPECT := __assert_fail __printf_chk __fprintf_chk __snprintf_chk _exit _Exit _setjmp \
+                   __longjmp_chk abort exit malloc free
+$(RT_PROBE_OBJ): test/unit/forbidden_probe.c
+	@mkdir -p $(@D)
+	$(CC) -std=c11 -O2 -D_FORTIFY_SOURCE=2 -D_DEFAULT_SOURCE -c $< -o $@
+.PHONY: check-runtime-heap-probe
+check-runtime-heap-probe: $(RT_PROBE_OBJ)
+	@found=$$(nm -u $(RT_PROBE_OBJ) | awk '{print $$NF}' | grep -Ex '$(RT_FORBIDDEN)' | sort -u | tr '\n' ' '); \
+	for s in $(RT_PROBE_EXPECT); do \
+	    case " $$found " in *" $$s "*) ;; *) \
+	        nm -u $(RT_PROBE_OBJ); echo "check-runtime-heap: FAIL, the list misses $$s"; exit 1;; esac; \
+	done; echo "check-runtime-heap: the list catches the probe's $(words $(RT_PROBE_EXPECT)) forbidden symbols"
 
 test-runtime: runtime $(RT_TEST_BINS) $(RT_SAN_BINS) check-runtime-heap
 	@set -e; for t in $(RT_TEST_BINS); do echo "== $$t"; $$t; done

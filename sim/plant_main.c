@@ -4,6 +4,9 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
+
+#include <sys/prctl.h>
 
 static volatile sig_atomic_t stop_requested;
 
@@ -45,6 +48,13 @@ int sim_plant_main(int argc, char **argv, const sim_plant_program *program)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    /* Never outlive the parent (the session, a harness): its death is a SIGTERM, which
+     * ends the loop below. A parent gone before the request took effect is seen here. */
+    const pid_t parent = getppid();
+    if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) {
+        fprintf(stderr, "%s: the parent is gone (or PR_SET_PDEATHSIG failed)\n", name);
+        return 1;
+    }
 
     sim_plant *plant = program->create(&cfg);
     if (!plant) {

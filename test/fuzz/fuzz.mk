@@ -1,12 +1,17 @@
 # test/fuzz/: libFuzzer on the runtime's decoders of outside input. Included by the
 # top-level Makefile; paths relative to the repository.
-#   make test-fuzz   the plan fuzzer, bounded: FUZZ_RUNS inputs or 20 s, whichever first, from
-#                    the seed corpus alone (part of make test)
-#   make fuzz        the same for FUZZ_TIME s (600), on a corpus kept in build/fuzz/corpus-long
-# fuzz_plan is built with clang, -fsanitize=fuzzer,address,undefined, from the sources (the
-# runtime core, the binding tables, the bridge, and the generated LCM C), not from the gcc
-# objects. The seeds are written by a small C program at build time: nothing binary is
-# committed. Crash inputs, if any, land in build/fuzz/ (-artifact_prefix).
+#   make test-fuzz   every fuzzer, bounded: the plan fuzzer FUZZ_RUNS inputs or 20 s, the
+#                    others FUZZ_TEST_RUNS inputs or FUZZ_TEST_TIME s each, whichever first,
+#                    from their seed corpora alone (part of make test)
+#   make fuzz        each for FUZZ_TIME s (600), on corpora kept in build/fuzz/corpus-long-*
+# The fuzzers: fuzz_plan (plan_t: decode, instantiate, fill), fuzz_state (state_t),
+# fuzz_arm_state (arm_state_t), fuzz_chain (chain_t on the soccer executor), fuzz_arm_chain
+# (chain_t on the arm executor), fuzz_bridge_seq (sequences of states, chains, plans and
+# polls to the soccer bridge). Built with clang, -fsanitize=fuzzer,address,undefined, from
+# the sources (the runtime core, the binding tables, the models, the bridge, and the
+# generated LCM C), not from the gcc objects. The seeds are written by small C programs at
+# build time: nothing binary is committed. Crash inputs, if any, land in build/fuzz/
+# (-artifact_prefix).
 
 FUZZ_BUILD    := $(BUILD)/fuzz
 FUZZ_CC       := clang
@@ -15,9 +20,14 @@ FUZZ_SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omi
 # double a float promotion) are shown here but do not stop the fuzzer.
 FUZZ_CFLAGS   := $(CSTD) -O1 -g $(filter-out -Werror,$(WARN)) -Wno-double-promotion $(FUZZ_SAN) \
                  -fsanitize=fuzzer-no-link
-FUZZ_SRCS     := $(RT_CORE_SRCS) $(RT_MODEL_SRCS) $(RT_BINDING_SRCS) runtime/src/bridge/bridge.c \
-                 test/fuzz/fuzz_plan.c
+FUZZ_SRCS     := $(RT_CORE_SRCS) $(RT_MODEL_SRCS) $(RT_BINDING_SRCS) runtime/src/bridge/bridge.c
 FUZZ_OBJS     := $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(FUZZ_SRCS))
+FUZZ_TARGETS  := state arm_state chain arm_chain bridge_seq
+FUZZ_BINS     := $(foreach t,$(FUZZ_TARGETS),$(FUZZ_BUILD)/fuzz_$(t))
+FUZZ_SEEDS2   := $(FUZZ_BUILD)/fuzz_seeds
+FUZZ_TEST_RUNS ?= 20000
+FUZZ_TEST_TIME ?= 6
+.SECONDARY: $(foreach t,plan $(FUZZ_TARGETS),$(FUZZ_BUILD)/obj/test/fuzz/fuzz_$(t).o)
 FUZZ_LCM_LIB  := $(FUZZ_BUILD)/libsr_lcmtypes.a
 FUZZ_PLAN     := $(FUZZ_BUILD)/fuzz_plan
 FUZZ_SEEDS    := $(FUZZ_BUILD)/fuzz_plan_seeds
@@ -45,8 +55,35 @@ $(FUZZ_LCM_LIB): $(LCM_STAMP)
 	done
 	@rm -f $@ && ar rcs $@ $(FUZZ_BUILD)/lcm/*.o
 
-$(FUZZ_PLAN): $(FUZZ_OBJS) $(FUZZ_LCM_LIB)
-	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $(FUZZ_OBJS) $(FUZZ_LCM_LIB) $(LCM_LIBS) -lm
+$(FUZZ_PLAN): $(FUZZ_BUILD)/obj/test/fuzz/fuzz_plan.o $(FUZZ_OBJS) $(FUZZ_LCM_LIB)
+	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< $(FUZZ_OBJS) $(FUZZ_LCM_LIB) $(LCM_LIBS) -lm
+
+# The arm chain fuzzer is the chain fuzzer on the arm's bridge.
+$(FUZZ_BUILD)/obj/test/fuzz/fuzz_arm_chain.o: test/fuzz/fuzz_chain.c | $(LCM_LIB)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -DFUZZ_ARM $(RT_INC) $(RT_LCM_INC) -MMD -MP -c $< -o $@
+
+-include $(FUZZ_BUILD)/obj/test/fuzz/*.d
+
+$(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/obj/test/fuzz/fuzz_%.o $(FUZZ_OBJS) $(FUZZ_LCM_LIB)
+	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< $(FUZZ_OBJS) $(FUZZ_LCM_LIB) $(LCM_LIBS) -lm
+
+$(FUZZ_SEEDS2): test/fuzz/fuzz_seeds.c $(LCM_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_BASE) $(RT_INC) $(RT_LCM_INC) -o $@ $< $(LCM_LIB) $(LCM_LIBS) -lm
+
+# One run of fuzz_$(1), seeded by fuzz_seeds $(1): $(2) the corpus it writes to, $(3) its
+# limits.
+define fuzz_run_target
+	@rm -rf $(FUZZ_BUILD)/seeds-$(1) && mkdir -p $(FUZZ_BUILD)/seeds-$(1) $(2)
+	@$(FUZZ_SEEDS2) $(1) $(FUZZ_BUILD)/seeds-$(1)
+	@log=$(FUZZ_BUILD)/$(notdir $(2)).log; \
+	if ! $(FUZZ_BUILD)/fuzz_$(1) $(FUZZ_OPTS) $(3) $(2) $(FUZZ_BUILD)/seeds-$(1) > $$log 2>&1; then \
+	    tail -60 $$log; echo "fuzz_$(1): FAILED, see $$log and $(FUZZ_BUILD)/crash-*"; exit 1; \
+	fi; \
+	grep -E '^(stat::number_of_executed_units|stat::new_units_added)' $$log | tr '\n' ' '; \
+	echo "fuzz_$(1): ok, no crash, leak or undefined behaviour ($$log)"
+endef
 
 $(FUZZ_SEEDS): test/fuzz/fuzz_plan_seeds.c $(RT_CORE_LIB) $(LCM_LIB)
 	@mkdir -p $(@D)
@@ -66,9 +103,19 @@ define fuzz_run
 	echo "fuzz_plan: ok, no crash, leak or undefined behaviour ($$log)"
 endef
 
-test-fuzz: $(FUZZ_PLAN) $(FUZZ_SEEDS)
-	@rm -rf $(FUZZ_BUILD)/corpus-test
+test-fuzz: $(FUZZ_PLAN) $(FUZZ_SEEDS) $(FUZZ_BINS) $(FUZZ_SEEDS2)
+	@rm -rf $(FUZZ_BUILD)/corpus-test $(FUZZ_BUILD)/corpus-test-*
 	$(call fuzz_run,$(FUZZ_BUILD)/corpus-test,-runs=$(FUZZ_RUNS) -max_total_time=20)
+	$(call fuzz_run_target,state,$(FUZZ_BUILD)/corpus-test-state,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
+	$(call fuzz_run_target,arm_state,$(FUZZ_BUILD)/corpus-test-arm_state,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
+	$(call fuzz_run_target,chain,$(FUZZ_BUILD)/corpus-test-chain,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
+	$(call fuzz_run_target,arm_chain,$(FUZZ_BUILD)/corpus-test-arm_chain,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
+	$(call fuzz_run_target,bridge_seq,$(FUZZ_BUILD)/corpus-test-bridge_seq,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
 
-fuzz: $(FUZZ_PLAN) $(FUZZ_SEEDS)
+fuzz: $(FUZZ_PLAN) $(FUZZ_SEEDS) $(FUZZ_BINS) $(FUZZ_SEEDS2)
 	$(call fuzz_run,$(FUZZ_BUILD)/corpus-long,-max_total_time=$(FUZZ_TIME))
+	$(call fuzz_run_target,state,$(FUZZ_BUILD)/corpus-long-state,-max_total_time=$(FUZZ_TIME))
+	$(call fuzz_run_target,arm_state,$(FUZZ_BUILD)/corpus-long-arm_state,-max_total_time=$(FUZZ_TIME))
+	$(call fuzz_run_target,chain,$(FUZZ_BUILD)/corpus-long-chain,-max_total_time=$(FUZZ_TIME))
+	$(call fuzz_run_target,arm_chain,$(FUZZ_BUILD)/corpus-long-arm_chain,-max_total_time=$(FUZZ_TIME))
+	$(call fuzz_run_target,bridge_seq,$(FUZZ_BUILD)/corpus-long-bridge_seq,-max_total_time=$(FUZZ_TIME))

@@ -417,8 +417,11 @@ static void test_bnb_bound(void **state)
         fail_msg("only %d of %d tiny boxes bound within 1e-6 of the cost", tight, points);
 }
 
-/* On soccer chains the branch and bound proves an optimum no run beats and no worse than
- * the refiner's and a grid's best. */
+/* On soccer chains the branch and bound, started from the box's centre and never from the
+ * refiner's answer, proves an optimum: no grid point and no refiner run lies below its lower
+ * bound, and where it is proven the refiner's default run is within BNB_GAP_TOL of it
+ * (relative: the refiner's cost at most (1 + BNB_GAP_TOL) times the optimum). */
+#define BNB_GAP_TOL 1e-3
 static bnb_box_t bnb_heap[200000];
 
 static void test_bnb_soccer_optimum(void **state)
@@ -427,6 +430,7 @@ static void test_bnb_soccer_optimum(void **state)
     uint64_t rng = RP_SEED ^ 0x50cce2;
     const int n = test_cases(6);
     int proven = 0;
+    double worst_gap = -INFINITY;
     for (int i = 0; i < n; ++i) {
         rp_soccer_t s;
         static sr_chain_t chain;
@@ -441,9 +445,21 @@ static void test_bnb_soccer_optimum(void **state)
         sr_refine_opts_default(&o);
         assert_int_equal(sr_refine_run(&p, &o, NULL, &work, &res), SR_OK);
         const double tol = 1e-7;
-        const bnb_result_t b = bnb_solve(&p, tol, 300000, bnb_heap, 200000, res.cost, res.x);
-        assert_true(b.best <= res.cost && b.lower <= b.best);
-        assert_true(res.cost >= b.lower);
+        double centre[SR_REFINE_MAX_VARS];
+        for (int32_t v = 0; v < p.n_vars; ++v)
+            centre[v] = 0.5 * (p.lo[v] + p.hi[v]);
+        const bnb_result_t b = bnb_solve(&p, tol, 300000, bnb_heap, 200000,
+                                         sr_refine_cost(&p, centre), centre);
+        assert_true(b.lower <= b.best);
+        /* The refiner cannot beat a proven lower bound (a bound that is not one fails here). */
+        if (res.cost < b.lower)
+            fail_msg("case %d: the refiner's %.17g below the bound %.17g", i, res.cost, b.lower);
+        const double gap = (res.cost - b.best) / fabs(b.best);
+        if (gap > worst_gap)
+            worst_gap = gap;
+        if (b.proven && gap > BNB_GAP_TOL)
+            fail_msg("case %d: the refiner's cost %.9f is %.2f %% above the proven optimum %.9f",
+                     i, res.cost, 100.0 * gap, b.best);
         double x[2];
         for (int g = 0; g < 90; ++g)
             for (int h = 0; h < 7; ++h) {
@@ -459,7 +475,8 @@ static void test_bnb_soccer_optimum(void **state)
      * "Figures" for the benchmark's 250). */
     if (proven < n - (n + 9) / 10)
         fail_msg("%d of %d soccer optima proven", proven, n);
-    printf("branch and bound: %d of %d soccer optima proven\n", proven, n);
+    printf("branch and bound: %d of %d soccer optima proven; the refiner's worst gap "
+           "%+.3f %% (tolerance %.1f %%)\n", proven, n, 100.0 * worst_gap, 100.0 * BNB_GAP_TOL);
 }
 
 static void test_deterministic(void **state)

@@ -3,6 +3,7 @@
  * models are missing runs on its default values and says why; bad options are refused. */
 #include <math.h>
 #include <setjmp.h>
+#include <stdio.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -94,6 +95,26 @@ static double total(const episode_t *e)
     return (double)(e->events.ev[e->events.n - 1].end_tick - e->events.ev[0].start_tick) * 0.01;
 }
 
+/* An executed refined chain may be slower than the default one by at most this [s]. */
+#define EXEC_MARGIN_S 0.05
+
+/* The models' predicted total of an episode's two actions on the values it executed: the
+ * approach from its measured start, the dribble from the approach's goal. */
+static double predicted_total(const episode_t *e)
+{
+    const sr_exec_event_t *a = &e->events.ev[0], *d = &e->events.ev[1];
+    sr_model_result_t ra, rd;
+    assert_int_equal(sr_model_predict(&models, SR_ACTIONS_APPROACH_BALL, a->param, 8, &ra),
+                     SR_OK);
+    double dp[8];
+    for (int i = 0; i < 4; ++i) {
+        dp[i] = a->param[4 + i];
+        dp[4 + i] = d->param[4 + i];
+    }
+    assert_int_equal(sr_model_predict(&models, SR_ACTIONS_DRIBBLE_BALL, dp, 8, &rd), SR_OK);
+    return ra.duration + rd.duration;
+}
+
 static void test_refined_chain(void **state)
 {
     (void)state;
@@ -126,7 +147,49 @@ static void test_refined_chain(void **state)
      * still gets there. */
     assert_true(a->refine_cost < def.events.ev[0].predicted_duration +
                                      def.events.ev[1].predicted_duration);
-    assert_true(total(&ref) > 2.0 && total(&ref) < 20.0);
+    /* The predicted totals of the three modes from the same measured start, computed here
+     * from the models on the values each mode executed (the approach from its measured
+     * start to its goal, the dribble from that goal: what the refined mode minimises). */
+    static episode_t gre;
+    run(SR_CHAIN_MODE_GREEDY, true, &gre);
+    assert_int_equal(gre.status, SR_DONE);
+    const double p_def = predicted_total(&def), p_gre = predicted_total(&gre),
+                 p_ref = predicted_total(&ref);
+    assert_memory_equal(def.events.ev[0].param, ref.events.ev[0].param,
+                        SR_ACTIONS_N_START * sizeof(double)); /* the same start */
+    assert_memory_equal(gre.events.ev[0].param, ref.events.ev[0].param,
+                        SR_ACTIONS_N_START * sizeof(double));
+    assert_true(fabs(p_ref - a->refine_cost) < 1e-9); /* the report is the models' sum */
+    assert_true(p_ref <= p_def && p_ref <= p_gre);
+    /* Executed: the refined chain is not slower than the default one on the test plant
+     * by more than EXEC_MARGIN_S (measured: 8.71 s against 8.90 s, greedy 8.87 s; the plant
+     * is not the models' world, so only a margin is promised). */
+    printf("predicted default %.3f s, greedy %.3f s, refined %.3f s; executed default "
+           "%.2f s, greedy %.2f s, refined %.2f s\n", p_def, p_gre, p_ref, total(&def),
+           total(&gre), total(&ref));
+    assert_true(total(&ref) <= total(&def) + EXEC_MARGIN_S);
+    /* And its executed total is the one of those values: the same chain with the refined
+     * heading and speed bound, run in default mode, takes the same ticks exactly. */
+    static sr_chain_t bound_chain;
+    sr_chain_reset(&bound_chain);
+    const double phig = a->param[SR_ACTIONS_P_PHIG], vtrag = a->param[SR_ACTIONS_P_VTRAG];
+    const sr_chain_action_t ba = {
+        .type = SR_ACTIONS_APPROACH_BALL, .n_params = 8,
+        .params = {bound(1, 0), bound(2, 0), bound(3, 0), bound(4, 0), bound(11, 3),
+                   bound(12, 1), bound(13, phig), bound(14, vtrag)}};
+    const sr_chain_action_t bd = {
+        .type = SR_ACTIONS_DRIBBLE_BALL, .n_params = 8,
+        .params = {bound(11, 3), bound(12, 1), bound(13, phig), bound(14, vtrag),
+                   bound(21, 1), bound(22, 3), bound(23, 2.6), bound(24, 0)}};
+    sr_chain_add(&bound_chain, &ba);
+    sr_chain_add(&bound_chain, &bd);
+    assert_int_equal(sr_chain_validate(&bound_chain), SR_OK);
+    assert_int_equal(sr_chain_fill(&bound_chain, SR_CHAIN_MODE_DEFAULT), SR_OK);
+    static episode_t same;
+    run_chain(&bound_chain, true, MAX_TICKS, &same);
+    assert_int_equal(same.status, SR_DONE);
+    assert_int_equal(same.n_ticks, ref.n_ticks);
+    assert_true(total(&same) == total(&ref));
 }
 
 static void test_greedy_chain(void **state)

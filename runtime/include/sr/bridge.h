@@ -159,6 +159,11 @@ sr_status sr_bridge_set_await_plan(sr_bridge_t *bridge, bool on);
 sr_status sr_bridge_handle(sr_bridge_t *bridge, const char *channel, const void *buf,
                            size_t len, int64_t wall_us);
 
+/* The process ends (SIGTERM, SIGINT, its parent died): whatever runs is dropped and the
+ * unsolicited stop goes out once (zero speed, or the arm's zero torque, with FLAG_STOP and
+ * TICK_NONE), so the robot brakes. SR_E_IO if any publish of this bridge failed so far. */
+sr_status sr_bridge_shutdown(sr_bridge_t *bridge);
+
 /* Periodic work; call at least once per control period. */
 sr_status sr_bridge_poll(sr_bridge_t *bridge, int64_t wall_us);
 

@@ -871,6 +871,15 @@ sr_status sr_bridge_handle(sr_bridge_t *b, const char *channel, const void *buf,
     return SR_OK;
 }
 
+sr_status sr_bridge_shutdown(sr_bridge_t *b)
+{
+    if (b == NULL)
+        return SR_E_ARG;
+    exec_abort(b);
+    publish_stop(b);
+    return b->n_publish_failed == 0 ? SR_OK : SR_E_IO;
+}
+
 sr_status sr_bridge_poll(sr_bridge_t *b, int64_t wall_us)
 {
     if (b == NULL)

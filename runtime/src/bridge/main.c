@@ -5,6 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
+
+#include <sys/prctl.h>
 
 #include <lcm/lcm.h>
 
@@ -186,6 +189,13 @@ int main(int argc, char **argv)
     }
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
+    /* Never outlive the parent (the session, a harness): its death is a SIGTERM, which
+     * stops the robot below. A parent gone before the request took effect is seen here. */
+    const pid_t parent = getppid();
+    if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) {
+        fprintf(stderr, "sr_runtime: the parent is gone (or PR_SET_PDEATHSIG failed)\n");
+        return 1;
+    }
 
     lcms.bus = lcm_create(url);
     if (lcms.bus != NULL) {
@@ -274,6 +284,11 @@ int main(int argc, char **argv)
         if (rc == 0)
             sr_bridge_poll(&bridge, wall_us());
     }
+    /* Stopped by a signal (or a failed transport): the robot brakes if the stop gets out. */
+    if (sr_bridge_shutdown(&bridge) != SR_OK && !quiet)
+        fprintf(stderr, "sr_runtime: the final stop may not have gone out\n");
+    else if (!quiet)
+        fprintf(stderr, "sr_runtime: stopped%s\n", quit ? " on a signal" : "");
     destroy_lcms(&lcms);
     return rc;
 }
