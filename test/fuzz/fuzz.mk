@@ -7,7 +7,8 @@
 # The fuzzers: fuzz_plan (plan_t: decode, instantiate, fill), fuzz_state (state_t),
 # fuzz_arm_state (arm_state_t), fuzz_chain (chain_t on the soccer executor), fuzz_arm_chain
 # (chain_t on the arm executor), fuzz_bridge_seq (sequences of states, chains, plans and
-# polls to the soccer bridge). Built with clang, -fsanitize=fuzzer,address,undefined, from
+# polls to the soccer bridge), fuzz_sim_ctrl and fuzz_arm_ctrl (the simulators' sim_ctrl_t,
+# arm_ctrl_t and command decoders, with the reset's validation on an ODE world). Built with clang, -fsanitize=fuzzer,address,undefined, from
 # the sources (the runtime core, the binding tables, the models, the bridge, and the
 # generated LCM C), not from the gcc objects. The seeds are written by small C programs at
 # build time: nothing binary is committed. Crash inputs, if any, land in build/fuzz/
@@ -22,12 +23,12 @@ FUZZ_CFLAGS   := $(CSTD) -O1 -g $(filter-out -Werror,$(WARN)) -Wno-double-promot
                  -fsanitize=fuzzer-no-link
 FUZZ_SRCS     := $(RT_CORE_SRCS) $(RT_MODEL_SRCS) $(RT_BINDING_SRCS) runtime/src/bridge/bridge.c
 FUZZ_OBJS     := $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(FUZZ_SRCS))
-FUZZ_TARGETS  := state arm_state chain arm_chain bridge_seq
+FUZZ_TARGETS  := state arm_state chain arm_chain bridge_seq sim_ctrl arm_ctrl
 FUZZ_BINS     := $(foreach t,$(FUZZ_TARGETS),$(FUZZ_BUILD)/fuzz_$(t))
 FUZZ_SEEDS2   := $(FUZZ_BUILD)/fuzz_seeds
 FUZZ_TEST_RUNS ?= 20000
 FUZZ_TEST_TIME ?= 6
-.SECONDARY: $(foreach t,plan $(FUZZ_TARGETS),$(FUZZ_BUILD)/obj/test/fuzz/fuzz_$(t).o)
+.SECONDARY: $(foreach t,plan state arm_state chain arm_chain bridge_seq,$(FUZZ_BUILD)/obj/test/fuzz/fuzz_$(t).o)
 FUZZ_LCM_LIB  := $(FUZZ_BUILD)/libsr_lcmtypes.a
 FUZZ_PLAN     := $(FUZZ_BUILD)/fuzz_plan
 FUZZ_SEEDS    := $(FUZZ_BUILD)/fuzz_plan_seeds
@@ -67,6 +68,22 @@ $(FUZZ_BUILD)/obj/test/fuzz/fuzz_arm_chain.o: test/fuzz/fuzz_chain.c | $(LCM_LIB
 
 $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/obj/test/fuzz/fuzz_%.o $(FUZZ_OBJS) $(FUZZ_LCM_LIB)
 	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< $(FUZZ_OBJS) $(FUZZ_LCM_LIB) $(LCM_LIBS) -lm
+
+# The simulators' control decoders: their plant files (included by the target), the plant
+# loop and the world, with ODE (not instrumented) linked.
+FUZZ_SIM_CFLAGS = $(FUZZ_CFLAGS) -D_DEFAULT_SOURCE $(ODE_CFLAGS) $(LCM_CFLAGS) -I$(LCM_C_DIR) \
+                  -Isim -Iruntime/include
+FUZZ_SIM_COMMON := sim/plant_loop.c sim/lcm_bus.c
+FUZZ_SIM_SOCCER := sim/sim_rng.c sim/diff_drive.c sim/soccer_world.c sim/soccer_trials.c
+FUZZ_SIM_ARM    := sim/arm_world.c
+$(FUZZ_BUILD)/fuzz_sim_ctrl: test/fuzz/fuzz_sim_ctrl.c sim/plant.c $(FUZZ_SIM_COMMON) \
+                             $(FUZZ_SIM_SOCCER) $(SIM_HEADERS) $(FUZZ_LCM_LIB)
+	$(FUZZ_CC) $(FUZZ_SIM_CFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_SIM_COMMON) \
+	    $(FUZZ_SIM_SOCCER) $(FUZZ_LCM_LIB) $(LCM_LIBS) $(ODE_LIBS) -lm
+$(FUZZ_BUILD)/fuzz_arm_ctrl: test/fuzz/fuzz_sim_ctrl.c sim/arm_plant.c $(FUZZ_SIM_COMMON) \
+                             $(FUZZ_SIM_ARM) $(SIM_HEADERS) $(FUZZ_LCM_LIB)
+	$(FUZZ_CC) $(FUZZ_SIM_CFLAGS) -DFUZZ_ARM -fsanitize=fuzzer -o $@ $< $(FUZZ_SIM_COMMON) \
+	    $(FUZZ_SIM_ARM) $(FUZZ_LCM_LIB) $(LCM_LIBS) $(ODE_LIBS) -lm
 
 $(FUZZ_SEEDS2): test/fuzz/fuzz_seeds.c $(LCM_LIB)
 	@mkdir -p $(@D)
@@ -111,6 +128,8 @@ test-fuzz: $(FUZZ_PLAN) $(FUZZ_SEEDS) $(FUZZ_BINS) $(FUZZ_SEEDS2)
 	$(call fuzz_run_target,chain,$(FUZZ_BUILD)/corpus-test-chain,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
 	$(call fuzz_run_target,arm_chain,$(FUZZ_BUILD)/corpus-test-arm_chain,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
 	$(call fuzz_run_target,bridge_seq,$(FUZZ_BUILD)/corpus-test-bridge_seq,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
+	$(call fuzz_run_target,sim_ctrl,$(FUZZ_BUILD)/corpus-test-sim_ctrl,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
+	$(call fuzz_run_target,arm_ctrl,$(FUZZ_BUILD)/corpus-test-arm_ctrl,-runs=$(FUZZ_TEST_RUNS) -max_total_time=$(FUZZ_TEST_TIME))
 
 fuzz: $(FUZZ_PLAN) $(FUZZ_SEEDS) $(FUZZ_BINS) $(FUZZ_SEEDS2)
 	$(call fuzz_run,$(FUZZ_BUILD)/corpus-long,-max_total_time=$(FUZZ_TIME))
@@ -119,3 +138,5 @@ fuzz: $(FUZZ_PLAN) $(FUZZ_SEEDS) $(FUZZ_BINS) $(FUZZ_SEEDS2)
 	$(call fuzz_run_target,chain,$(FUZZ_BUILD)/corpus-long-chain,-max_total_time=$(FUZZ_TIME))
 	$(call fuzz_run_target,arm_chain,$(FUZZ_BUILD)/corpus-long-arm_chain,-max_total_time=$(FUZZ_TIME))
 	$(call fuzz_run_target,bridge_seq,$(FUZZ_BUILD)/corpus-long-bridge_seq,-max_total_time=$(FUZZ_TIME))
+	$(call fuzz_run_target,sim_ctrl,$(FUZZ_BUILD)/corpus-long-sim_ctrl,-max_total_time=$(FUZZ_TIME))
+	$(call fuzz_run_target,arm_ctrl,$(FUZZ_BUILD)/corpus-long-arm_ctrl,-max_total_time=$(FUZZ_TIME))

@@ -1,11 +1,13 @@
 /* The seed corpora of the bridge fuzzers, written at build time (nothing binary is
  * committed): fuzz_seeds TARGET DIR writes valid inputs for TARGET (state, arm_state,
- * chain, arm_chain, bridge_seq), one per file. */
+ * chain, arm_chain, bridge_seq, sim_ctrl, arm_ctrl), one per file. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "sr_internal/lcm_msgs.h"
+#include "srmsg_arm_ctrl_t.h"
+#include "srmsg_sim_ctrl_t.h"
 
 static uint8_t buf[1 << 14];
 static int n_written;
@@ -126,6 +128,27 @@ int main(int argc, char **argv)
             }
             write_seed(r, n);
         }
+    } else if (strcmp(t, "sim_ctrl") == 0) {
+        for (int k = 0; k < 3; ++k) {
+            const srmsg_sim_ctrl_t m = {
+                .utime = 1, .seq = 1 + k, .op = SRMSG_SIM_CTRL_T_OP_RESET, .lockstep = k != 1,
+                .seed = 7 + k, .max_ticks = 3000, .domain = SRMSG_STATE_T_DOMAIN_SOCCER,
+                .robot_x = 0.0, .robot_y = 0.5 * k, .robot_phi = 0.3 * k, .robot_v = 0.1 * k,
+                .ball_x = 3.0, .ball_y = 1.0, .sensor_noise = 0.01 * k, .actuation_delay = k,
+                .wheel_slip = 0.0, .ball_rolling_friction = 0.0};
+            write_seed(buf, srmsg_sim_ctrl_t_encode(buf, 0, sizeof buf, &m));
+        }
+        const srmsg_cmd_t cmd = {.utime = 5, .tick = 3, .epoch = 1, .v = 0.5, .omega = 0.1};
+        write_seed(buf, srmsg_cmd_t_encode(buf, 0, sizeof buf, &cmd));
+    } else if (strcmp(t, "arm_ctrl") == 0) {
+        for (int k = 0; k < 3; ++k) {
+            const srmsg_arm_ctrl_t m = {.utime = 1, .seq = 1 + k, .op = SRMSG_ARM_CTRL_T_OP_RESET,
+                                        .lockstep = 1, .seed = 3, .max_ticks = 2000,
+                                        .q = {0.2 * k, -0.1 * k}, .qdot = {0.0, 0.05 * k}};
+            write_seed(buf, srmsg_arm_ctrl_t_encode(buf, 0, sizeof buf, &m));
+        }
+        const srmsg_arm_cmd_t cmd = {.utime = 5, .tick = 3, .epoch = 1, .torque = {0.1, -0.2}};
+        write_seed(buf, srmsg_arm_cmd_t_encode(buf, 0, sizeof buf, &cmd));
     } else {
         fprintf(stderr, "fuzz_seeds: unknown target %s\n", t);
         return 2;
