@@ -118,12 +118,31 @@ $(RT_BUILD)/san/test_bridge: $(RT_TEST_DIR)/test_bridge.c $(RT_TEST_DIR)/plant.c
 # The core must not reach the heap, print, or end the process: it runs in a controller's
 # fixed memory and reports through status codes and the log sink (docs/runtime.md). No
 # object may reference these symbols (operator new under its mangled names).
-RT_FORBIDDEN := malloc|calloc|realloc|free|_Znwm|_Znam|_ZnwmRKSt9nothrow_t|_ZnamRKSt9nothrow_t|printf|fprintf|puts|putchar|exit|abort
+# Also assert (glibc's __assert_fail), the fortified printf family (__printf_chk,
+# __fprintf_chk, __vsnprintf_chk, ...), _exit/_Exit/quick_exit, and the setjmp/longjmp family.
+RT_FORBIDDEN := malloc|calloc|realloc|free|_Znwm|_Znam|_ZnwmRKSt9nothrow_t|_ZnamRKSt9nothrow_t|v?f?printf|v?dprintf|puts|fputs|putchar|fputc|putc|fwrite|perror|exit|_exit|_Exit|quick_exit|abort|__assert_fail|__assert_perror_fail|__assert|__.*printf_chk|__.*printf|(_|__|sig|__sig)?setjmp|(_|__|sig)?longjmp|__longjmp_chk
 # sr_limit is not in the core, but keeps its rules all the same.
 check-runtime-heap: $(RT_CORE_OBJS) $(RT_LIMITS_OBJ)
 	@bad=$$(nm -u $(RT_CORE_OBJS) $(RT_LIMITS_OBJ) | awk '{print $$NF}' | grep -Ex '$(RT_FORBIDDEN)' | sort -u); \
 	if [ -n "$$bad" ]; then echo "check-runtime-heap: FAIL, the core references:" $$bad; exit 1; fi; \
 	echo "check-runtime-heap: ok, no heap/stdio/exit symbols in $(words $(RT_CORE_OBJS)) core objects and the limits"
+	@$(MAKE) --no-print-directory check-runtime-heap-probe
+
+# The check itself: the probe references assert, the fortified printf family, _exit, _Exit,
+# setjmp/longjmp, abort, exit and the heap; each must be caught.
+RT_PROBE_OBJ := $(RT_BUILD)/probe/forbidden_probe.o
+RT_PROBE_EXPECT := __assert_fail __printf_chk __fprintf_chk __snprintf_chk _exit _Exit _setjmp \
+                   __longjmp_chk abort exit malloc free
+$(RT_PROBE_OBJ): test/unit/forbidden_probe.c
+	@mkdir -p $(@D)
+	$(CC) -std=c11 -O2 -D_FORTIFY_SOURCE=2 -D_DEFAULT_SOURCE -c $< -o $@
+.PHONY: check-runtime-heap-probe
+check-runtime-heap-probe: $(RT_PROBE_OBJ)
+	@found=$$(nm -u $(RT_PROBE_OBJ) | awk '{print $$NF}' | grep -Ex '$(RT_FORBIDDEN)' | sort -u | tr '\n' ' '); \
+	for s in $(RT_PROBE_EXPECT); do \
+	    case " $$found " in *" $$s "*) ;; *) \
+	        nm -u $(RT_PROBE_OBJ); echo "check-runtime-heap: FAIL, the list misses $$s"; exit 1;; esac; \
+	done; echo "check-runtime-heap: the list catches the probe's $(words $(RT_PROBE_EXPECT)) forbidden symbols"
 
 test-runtime: runtime $(RT_TEST_BINS) $(RT_SAN_BINS) check-runtime-heap
 	@set -e; for t in $(RT_TEST_BINS); do echo "== $$t"; $$t; done
