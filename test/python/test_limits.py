@@ -5,7 +5,7 @@ import pytest
 
 from seamless import native
 from seamless.domain import arm, letters, soccer
-from seamless.learn import features, modeltree, predict, synthetic
+from seamless.learn import features, modeltree, predict, synthetic, train
 from seamless.plan import bindings
 from seamless.run import session
 from seamless_codegen import bindings as codegen_bindings, models as codegen_models
@@ -30,6 +30,7 @@ COPIES = [
     ("model_abi", codegen_models.MODEL_ABI),
     ("model_max_types", predict.SR_MODEL_MAX_TYPES),
     ("model_leaf", modeltree.LEAF),
+    ("model_nan_duration", train.NAN_DURATION),
     ("features_max", features.FEATURES_MAX),
     ("control_period", session.CONTROL_PERIOD),
     ("control_period", synthetic.DT),

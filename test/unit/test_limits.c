@@ -51,6 +51,7 @@ static void test_named_values(void **state)
         {"model_abi", SR_MODEL_ABI},
         {"model_max_types", SR_MODEL_MAX_TYPES},
         {"model_leaf", SR_MODEL_LEAF},
+        {"model_nan_duration", SR_MODEL_NAN_DURATION},
         {"features_max", SR_FEATURES_MAX},
         {"actions_n_params", SR_ACTIONS_N_PARAMS},
         {"actions_n_start", SR_ACTIONS_N_START},

@@ -26,6 +26,7 @@ from seamless.learn import features
 from seamless.learn.modeltree import ModelTreeRegressor
 
 SPLIT_SEED = 0
+NAN_DURATION = 1e9       # [s] a NaN prediction (SR_MODEL_NAN_DURATION; test_limits)
 # M5 smoothing (k = 15 in M5) and pruning trade variance for bias: they help with noisy
 # durations (a real robot) and can cost accuracy on a deterministic simulator's. Both are
 # chosen per action by 5-fold cross-validation on the training rows only (never on the test
@@ -73,7 +74,8 @@ class ActionModel:
 
     def predict_params(self, params):
         """(durations, clamped masks) for rows of parameters, as sr_model_predict_one
-        computes them: C features, clamp into the training domain, tree, floor at 0."""
+        computes them: C features, clamp into the training domain, tree, floor at 0, and a
+        NaN as NAN_DURATION (infinitely slow: an optimiser never picks it)."""
         x = features.transform(self.action, params)
         lo, hi = self.tree.domain_min_, self.tree.domain_max_
         below, above = x < lo, x > hi
@@ -81,7 +83,8 @@ class ActionModel:
         mask = ((below | above) * bits).sum(axis=1)
         x = np.where(below, lo, np.where(above, hi, x))  # copies values, no arithmetic
         y = self.tree.predict(x)
-        return np.array([v if v > 0.0 else 0.0 for v in y.tolist()]), mask.astype(np.uint32)
+        return (np.array([NAN_DURATION if v != v else v if v > 0.0 else 0.0 for v in y.tolist()]),
+                mask.astype(np.uint32))
 
 
 def _check_rows(params, durations, action):

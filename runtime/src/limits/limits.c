@@ -34,6 +34,7 @@
     X(model_abi, SR_MODEL_ABI)                                      \
     X(model_max_types, SR_MODEL_MAX_TYPES)                          \
     X(model_leaf, SR_MODEL_LEAF)                                    \
+    X(model_nan_duration, SR_MODEL_NAN_DURATION)                    \
     X(features_max, SR_FEATURES_MAX)                                \
     X(actions_n_params, SR_ACTIONS_N_PARAMS)                        \
     X(actions_n_start, SR_ACTIONS_N_START)                          \
