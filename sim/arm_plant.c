@@ -7,6 +7,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "sim_reset.h"
 #include "srmsg_arm_cmd_t.h"
 #include "srmsg_arm_ctrl_t.h"
 #include "srmsg_arm_state_t.h"
@@ -36,7 +37,8 @@ static int64_t arm_tick(const void *ctx)
     return s.tick;
 }
 
-static int arm_publish_state(void *ctx, lcm_t *lcm, const char *channel, int32_t epoch)
+static int arm_publish_state(void *ctx, lcm_t *lcm, const char *channel, int32_t epoch,
+                             sim_plant_snapshot *world)
 {
     arm_plant *p = ctx;
     sim_arm_state s;
@@ -53,6 +55,10 @@ static int arm_publish_state(void *ctx, lcm_t *lcm, const char *channel, int32_t
     }
     for (int k = 0; k < 3; k++)
         msg.tool[k] = s.tool[k];
+    memset(world, 0, sizeof *world);
+    world->tick = msg.tick;
+    for (int i = 0; i < SIM_ARM_N_JOINTS && i < 2; i++)
+        world->q[i] = msg.q[i];
     return srmsg_arm_state_t_publish(lcm, channel, &msg);
 }
 
@@ -96,16 +102,19 @@ static int arm_reset(void *ctx, const char **why)
         in.q[i] = m->q[i];
         in.qdot[i] = m->qdot[i];
     }
+    int reason = SIM_RESET_OK;
     *why = NULL;
-    if (m->max_ticks < 0)
+    if (m->max_ticks < 0) {
         *why = "max_ticks < 0";
-    else
-        sim_arm_validate_init(sim_arm_get_params(p->world), &in, why);
-    if (*why)
-        return -1;
+        reason = SIM_RESET_BAD_MAX_TICKS;
+    } else {
+        reason = sim_arm_init_reason(sim_arm_get_params(p->world), &in, why);
+    }
+    if (reason != SIM_RESET_OK)
+        return reason;
     if (sim_arm_reset(p->world, &in) != SIM_ARM_OK) {
         *why = "the world refused it";
-        return -1;
+        return SIM_RESET_WORLD_REFUSED;
     }
     /* Until the first command arrives the servos stop and hold (the arm brakes its initial
        speed): zero torque would drop the tilt link. */

@@ -11,6 +11,8 @@
  * The viscous friction is an explicit torque. Nothing collides: the arm moves in free space. */
 #include "arm_world.h"
 
+#include "sim_reset.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -184,22 +186,29 @@ void sim_arm_tool_position(double link_length, const double q[SIM_ARM_N_JOINTS],
     out[2] = link_length * sin(q[SIM_ARM_TILT]);
 }
 
-int sim_arm_validate_init(const sim_arm_params *p, const sim_arm_init *in, const char **why)
+/* The checks of sim_arm_validate_init; *reason the SIM_RESET_* code (sim_reset.h). */
+static int check_init(const sim_arm_params *p, const sim_arm_init *in, const char **why,
+                      int *reason)
 {
     const char *problem = NULL;
     int rc = SIM_ARM_OK;
+    *reason = SIM_RESET_OK;
     if (!all_finite(in->q, SIM_ARM_N_JOINTS) || !all_finite(in->qdot, SIM_ARM_N_JOINTS)) {
         problem = "a joint value is not finite";
         rc = SIM_ARM_E_NOT_FINITE;
+        *reason = SIM_RESET_NOT_FINITE;
     } else {
         for (int i = 0; i < SIM_ARM_N_JOINTS && !problem; i++) {
             const sim_arm_joint_params *j = &p->joint[i];
-            if (in->q[i] < j->lo_stop || in->q[i] > j->hi_stop)
+            if (in->q[i] < j->lo_stop || in->q[i] > j->hi_stop) {
                 problem = i == SIM_ARM_PAN ? "pan angle outside its stops"
                                            : "tilt angle outside its stops";
-            else if (fabs(in->qdot[i]) > j->velocity_limit)
+                *reason = SIM_RESET_OUT_OF_STOPS;
+            } else if (fabs(in->qdot[i]) > j->velocity_limit) {
                 problem = i == SIM_ARM_PAN ? "pan speed beyond its velocity limit"
                                            : "tilt speed beyond its velocity limit";
+                *reason = SIM_RESET_BAD_SPEED;
+            }
         }
         if (problem)
             rc = SIM_ARM_E_INVALID;
@@ -207,6 +216,19 @@ int sim_arm_validate_init(const sim_arm_params *p, const sim_arm_init *in, const
     if (why)
         *why = problem;
     return rc;
+}
+
+int sim_arm_validate_init(const sim_arm_params *p, const sim_arm_init *in, const char **why)
+{
+    int reason;
+    return check_init(p, in, why, &reason);
+}
+
+int sim_arm_init_reason(const sim_arm_params *p, const sim_arm_init *in, const char **why)
+{
+    int reason;
+    (void)check_init(p, in, why, &reason);
+    return reason;
 }
 
 /* ---- building the world ------------------------------------------------------------------ */

@@ -106,6 +106,9 @@ void sim_arm_destroy(sim_arm *w);
 /* Checks an initial state: finite (SIM_ARM_E_NOT_FINITE), within the stops and the velocity
  * limits (SIM_ARM_E_INVALID); *why names the problem. */
 int sim_arm_validate_init(const sim_arm_params *p, const sim_arm_init *init, const char **why);
+/* The same checks, as the reason the plant publishes: SIM_RESET_OK or the SIM_RESET_* code
+ * (sim_reset.h) of the first problem, named in *why if not NULL. */
+int sim_arm_init_reason(const sim_arm_params *p, const sim_arm_init *init, const char **why);
 
 /* Rebuilds both bodies and every joint from init (after validating it), so the same init and
  * the same commands give bit-identical trajectories. On error the world is unchanged. */

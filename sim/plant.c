@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "sim_reset.h"
 #include "sim_rng.h"
 #include "srmsg_cmd_t.h"
 #include "srmsg_sim_ctrl_t.h"
@@ -43,7 +44,8 @@ static int64_t soccer_tick(const void *ctx)
     return st.tick;
 }
 
-static int soccer_publish_state(void *ctx, lcm_t *lcm, const char *channel, int32_t epoch)
+static int soccer_publish_state(void *ctx, lcm_t *lcm, const char *channel, int32_t epoch,
+                                sim_plant_snapshot *world)
 {
     soccer_plant *p = ctx;
     sim_soccer_state s;
@@ -83,6 +85,14 @@ static int soccer_publish_state(void *ctx, lcm_t *lcm, const char *channel, int3
     msg.wheel_speed[0] = s.wheel_speed[SIM_WHEEL_LEFT];
     msg.wheel_speed[1] = s.wheel_speed[SIM_WHEEL_RIGHT];
     msg.ball_held = (int8_t)(s.ball_held != 0);
+    memset(world, 0, sizeof *world);
+    world->tick = msg.tick;
+    world->robot_x = msg.robot_x;
+    world->robot_y = msg.robot_y;
+    world->robot_phi = msg.robot_phi;
+    world->robot_v = msg.robot_v;
+    world->ball_x = msg.ball_x;
+    world->ball_y = msg.ball_y;
     return srmsg_state_t_publish(lcm, channel, &msg);
 }
 
@@ -144,27 +154,38 @@ static int soccer_reset(void *ctx, const char **why)
     in.wheel_slip = m->wheel_slip;
     in.ball_rolling_friction = m->ball_rolling_friction;
 
+    int reason = SIM_RESET_OK;
     *why = NULL;
-    if (m->domain != SRMSG_STATE_T_DOMAIN_SOCCER)
+    if (m->domain != SRMSG_STATE_T_DOMAIN_SOCCER) {
         *why = "domain is not DOMAIN_SOCCER";
-    else if (m->max_ticks < 0)
+        reason = SIM_RESET_BAD_DOMAIN;
+    } else if (m->max_ticks < 0) {
         *why = "max_ticks < 0";
-    else if (m->actuation_delay < 0 || m->actuation_delay > SIM_PLANT_MAX_DELAY)
+        reason = SIM_RESET_BAD_MAX_TICKS;
+    } else if (m->actuation_delay < 0 || m->actuation_delay > SIM_PLANT_MAX_DELAY) {
         *why = "actuation_delay outside [0, 100] ticks";
-    else if (!(m->sensor_noise >= 0.0 && m->sensor_noise <= SIM_PLANT_MAX_SENSOR_NOISE))
+        reason = SIM_RESET_BAD_PROFILE;
+    } else if (!isfinite(m->sensor_noise)) {
+        *why = "sensor_noise is not finite";
+        reason = SIM_RESET_NOT_FINITE;
+    } else if (!(m->sensor_noise >= 0.0 && m->sensor_noise <= SIM_PLANT_MAX_SENSOR_NOISE)) {
         *why = "sensor_noise outside [0, 1]";
-    else
-        sim_soccer_validate_init(params, &in, why);
-    if (*why)
-        return -1;
+        reason = SIM_RESET_BAD_PROFILE;
+    } else {
+        reason = sim_soccer_init_reason(params, &in, why);
+    }
+    if (reason != SIM_RESET_OK)
+        return reason;
     /* A ball placed in the pocket travels with the robot. */
     if (sim_soccer_pocket_contains(params, in.robot_x, in.robot_y, in.robot_phi, in.ball_x,
                                    in.ball_y)) {
         in.ball_vx = in.robot_v * cos(in.robot_phi);
         in.ball_vy = in.robot_v * sin(in.robot_phi);
     }
-    if (sim_soccer_reset(p->world, &in) != SIM_OK)
-        return -1; /* not logged: the checks above passed */
+    if (sim_soccer_reset(p->world, &in) != SIM_OK) {
+        *why = "the world refused it"; /* unreachable: the checks above passed */
+        return SIM_RESET_WORLD_REFUSED;
+    }
     p->sensor_noise = m->sensor_noise;
     sim_rng_seed(&p->noise_rng, (uint64_t)m->seed);
     p->delay = m->actuation_delay;

@@ -7,7 +7,22 @@
 #include <string.h>
 
 #include "lcm_bus.h"
+#include "sim_reset.h"
 #include "srmsg_sim_status_t.h"
+
+_Static_assert(SRMSG_SIM_STATUS_T_RESET_OK == SIM_RESET_OK &&
+                   SRMSG_SIM_STATUS_T_RESET_NOT_FINITE == SIM_RESET_NOT_FINITE &&
+                   SRMSG_SIM_STATUS_T_RESET_BAD_DOMAIN == SIM_RESET_BAD_DOMAIN &&
+                   SRMSG_SIM_STATUS_T_RESET_BAD_MAX_TICKS == SIM_RESET_BAD_MAX_TICKS &&
+                   SRMSG_SIM_STATUS_T_RESET_BAD_PROFILE == SIM_RESET_BAD_PROFILE &&
+                   SRMSG_SIM_STATUS_T_RESET_ROBOT_OUT_OF_FIELD == SIM_RESET_ROBOT_OUT_OF_FIELD &&
+                   SRMSG_SIM_STATUS_T_RESET_BALL_OUT_OF_FIELD == SIM_RESET_BALL_OUT_OF_FIELD &&
+                   SRMSG_SIM_STATUS_T_RESET_BAD_POSE == SIM_RESET_BAD_POSE &&
+                   SRMSG_SIM_STATUS_T_RESET_BAD_SPEED == SIM_RESET_BAD_SPEED &&
+                   SRMSG_SIM_STATUS_T_RESET_OVERLAP == SIM_RESET_OVERLAP &&
+                   SRMSG_SIM_STATUS_T_RESET_OUT_OF_STOPS == SIM_RESET_OUT_OF_STOPS &&
+                   SRMSG_SIM_STATUS_T_RESET_WORLD_REFUSED == SIM_RESET_WORLD_REFUSED,
+               "sim_status_t's RESET_* are sim_reset.h's");
 
 #define STATUS_PERIOD 1.0      /* [s] wall time between status messages */
 #define MAX_CATCH_UP_TICKS 5   /* real time: ticks run in one spin when late */
@@ -40,6 +55,15 @@ struct sim_plant {
     double reset_wall;
     double next_status_wall;
     sim_plant_counters counters;
+
+    /* the latest reset received: its seq (-1: none) and SIM_RESET_* */
+    int32_t reset_seq;
+    int32_t reset_status;
+
+    /* what the states of the epoch's latest ticks reported, at tick % SIM_PLANT_HISTORY */
+    sim_plant_snapshot history[SIM_PLANT_HISTORY];
+    int64_t latest_tick; /* -1: no state of this epoch published */
+    int64_t report_tick; /* the tick the status reports (an OP_PAUSE's); -1: the latest */
 };
 
 static double now(const sim_plant *p)
@@ -63,8 +87,27 @@ static void log_line(const sim_plant *p, const char *what, const char *detail)
 
 static void publish_state(sim_plant *p)
 {
-    if (p->domain->publish_state(p->ctx, p->lcm_state, p->ch_state, p->epoch) == 0)
+    sim_plant_snapshot w;
+    memset(&w, 0, sizeof w);
+    w.tick = -1;
+    if (p->domain->publish_state(p->ctx, p->lcm_state, p->ch_state, p->epoch, &w) == 0)
         p->counters.n_state++;
+    /* Remembered even if the publish failed: the status reports the world, not the packet. */
+    if (w.tick >= 0) {
+        p->history[w.tick % SIM_PLANT_HISTORY] = w;
+        p->latest_tick = w.tick;
+    }
+}
+
+/* The world the status reports: report_tick's while remembered, else the latest. */
+static const sim_plant_snapshot *reported_world(const sim_plant *p)
+{
+    if (!p->have_world || p->latest_tick < 0)
+        return NULL;
+    int64_t t = p->report_tick;
+    if (t >= 0 && t <= p->latest_tick && p->history[t % SIM_PLANT_HISTORY].tick == t)
+        return &p->history[t % SIM_PLANT_HISTORY];
+    return &p->history[p->latest_tick % SIM_PLANT_HISTORY];
 }
 
 static void publish_status(sim_plant *p)
@@ -83,6 +126,20 @@ static void publish_status(sim_plant *p)
     msg.n_malformed = p->counters.n_malformed;
     msg.realtime_factor =
         (p->have_world && wall > 0.0) ? (double)tick * p->domain->period / wall : 0.0;
+    const sim_plant_snapshot *w = reported_world(p);
+    msg.final_tick = w ? w->tick : -1;
+    if (w) {
+        msg.robot_x = w->robot_x;
+        msg.robot_y = w->robot_y;
+        msg.robot_phi = w->robot_phi;
+        msg.robot_v = w->robot_v;
+        msg.ball_x = w->ball_x;
+        msg.ball_y = w->ball_y;
+        msg.q[0] = w->q[0];
+        msg.q[1] = w->q[1];
+    }
+    msg.reset_seq = p->reset_seq;
+    msg.reset_status = p->reset_status;
     srmsg_sim_status_t_publish(p->lcm, p->ch_status, &msg);
 }
 
@@ -130,12 +187,21 @@ static void run_realtime_ticks(sim_plant *p)
 static void reset_plant(sim_plant *p, const sim_plant_ctrl *c)
 {
     const char *why = NULL;
-    if (p->domain->reset(p->ctx, &why) != 0) {
+    const int reason = p->domain->reset(p->ctx, &why);
+    p->reset_seq = c->seq;
+    p->reset_status = reason;
+    if (reason != SIM_RESET_OK) {
+        /* The previous world (if any) stays as it was; the refusal goes out at once. */
         p->counters.n_malformed++;
         if (why)
             log_line(p, "reset ignored", why);
+        publish_status(p);
         return;
     }
+    for (int i = 0; i < SIM_PLANT_HISTORY; i++)
+        p->history[i].tick = -1;
+    p->latest_tick = -1;
+    p->report_tick = -1;
     p->have_world = 1;
     p->epoch = c->seq;
     p->lockstep = c->lockstep;
@@ -162,8 +228,15 @@ static void on_ctrl(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
         reset_plant(p, &c);
         break;
     case SIM_PLANT_OP_PAUSE:
-        if (p->have_world)
-            pause_plant(p, "OP_PAUSE");
+        /* Its max_ticks, if >= 0, names the tick whose world the status reports (the chain's
+           end tick). A pause while paused publishes the status again (the session's retry). */
+        if (p->have_world) {
+            p->report_tick = c.max_ticks >= 0 ? c.max_ticks : -1;
+            if (p->paused)
+                publish_status(p);
+            else
+                pause_plant(p, "OP_PAUSE");
+        }
         break;
     case SIM_PLANT_OP_QUIT:
         p->quit = 1;
@@ -247,6 +320,10 @@ sim_plant *sim_plant_create_domain(const sim_plant_config *cfg, const sim_plant_
     }
     p->reset_wall = now(p);
     p->next_status_wall = p->reset_wall + STATUS_PERIOD;
+    p->reset_seq = -1;
+    p->reset_status = SIM_RESET_OK;
+    p->latest_tick = -1;
+    p->report_tick = -1;
     return p;
 }
 

@@ -95,6 +95,18 @@ typedef struct sim_plant_cmd {
     int stop;      /* an unsolicited stop (TICK_NONE) or FLAG_STOP */
 } sim_plant_cmd;
 
+/* The world as one state reported it (what sim_status_t carries): the soccer domain fills
+ * the robot and ball, the arm q; the rest stays 0. */
+typedef struct sim_plant_snapshot {
+    int64_t tick; /* -1: none */
+    double robot_x, robot_y, robot_phi, robot_v, ball_x, ball_y;
+    double q[2];
+} sim_plant_snapshot;
+
+/* Ticks of the world the loop remembers for an OP_PAUSE that asks for a past one (the chain's
+ * end tick; the lock-stepped plant runs on until the pause arrives). */
+#define SIM_PLANT_HISTORY 4096
+
 /* The domain's part; ctx is the domain's state (its world and whatever else it keeps),
  * which the loop allocates, zeroed, and frees. */
 typedef struct sim_plant_domain {
@@ -111,7 +123,8 @@ typedef struct sim_plant_domain {
      * malformed. */
     int (*decode_ctrl)(void *ctx, const void *data, uint32_t size, sim_plant_ctrl *out);
     /* Validates the reset last decoded and starts the world on it, with the command to apply
-     * until the first one arrives. 0, or -1 with *why the reason to log (NULL: none). */
+     * until the first one arrives. SIM_RESET_OK (0), or the SIM_RESET_* code (sim_reset.h)
+     * of the refusal with *why the reason to log. */
     int (*reset)(void *ctx, const char **why);
     /* Decodes a command (exactly size bytes, finite) and keeps it for latch_cmd; 0, or -1
      * when malformed. */
@@ -123,8 +136,10 @@ typedef struct sim_plant_domain {
     void (*step)(void *ctx, int stop);
     /* The world's tick: periods stepped since the reset. */
     int64_t (*tick)(const void *ctx);
-    /* Publishes the current state; 0 when published. */
-    int (*publish_state)(void *ctx, lcm_t *lcm, const char *channel, int32_t epoch);
+    /* Publishes the current state and fills *world with what it published; 0 when
+     * published. */
+    int (*publish_state)(void *ctx, lcm_t *lcm, const char *channel, int32_t epoch,
+                         sim_plant_snapshot *world);
     /* Frees what init made (a world that init did not make is NULL). */
     void (*destroy)(void *ctx);
 } sim_plant_domain;

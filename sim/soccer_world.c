@@ -10,6 +10,8 @@
  * - The ball has rolling friction (dContactRolling), else it would roll forever. */
 #include "soccer_world.h"
 
+#include "sim_reset.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -195,10 +197,11 @@ static double rect_distance(double x, double y, double x0, double x1, double hal
     return hypot(ox, oy);
 }
 
-int sim_soccer_validate_init(const sim_soccer_params *p, const sim_soccer_init *in,
-                             const char **why)
+int sim_soccer_init_reason(const sim_soccer_params *p, const sim_soccer_init *in,
+                           const char **why)
 {
     const char *problem = NULL;
+    int reason = SIM_RESET_OK;
     const double values[] = {in->robot_x, in->robot_y, in->robot_phi, in->robot_v,
                              in->ball_x, in->ball_y, in->ball_vx, in->ball_vy,
                              in->wheel_slip, in->ball_rolling_friction};
@@ -208,22 +211,30 @@ int sim_soccer_validate_init(const sim_soccer_params *p, const sim_soccer_init *
 
     if (!all_finite(values, sizeof values / sizeof values[0])) {
         problem = "a value is not finite";
+        reason = SIM_RESET_NOT_FINITE;
     } else if (fabs(in->robot_x) > wall_x - robot_reach ||
                fabs(in->robot_y) > wall_y - robot_reach) {
         problem = "robot outside the walls";
+        reason = SIM_RESET_ROBOT_OUT_OF_FIELD;
     } else if (fabs(in->ball_x) > wall_x - p->ball_radius ||
                fabs(in->ball_y) > wall_y - p->ball_radius) {
         problem = "ball outside the walls";
+        reason = SIM_RESET_BALL_OUT_OF_FIELD;
     } else if (fabs(in->robot_phi) > 4.0 * M_PI) {
         problem = "robot_phi beyond +-4 pi";
+        reason = SIM_RESET_BAD_POSE;
     } else if (fabs(in->robot_v) > p->drive.top_speed) {
         problem = "robot_v beyond the top speed";
+        reason = SIM_RESET_BAD_SPEED;
     } else if (hypot(in->ball_vx, in->ball_vy) > 10.0) {
         problem = "ball speed beyond 10 m/s";
+        reason = SIM_RESET_BAD_SPEED;
     } else if (!(in->wheel_slip >= 0.0 && in->wheel_slip <= 0.9)) {
         problem = "wheel_slip outside [0, 0.9]";
+        reason = SIM_RESET_BAD_PROFILE;
     } else if (!(in->ball_rolling_friction >= 0.0 && in->ball_rolling_friction <= 0.1)) {
         problem = "ball_rolling_friction outside [0, 0.1] m";
+        reason = SIM_RESET_BAD_PROFILE;
     } else {
         /* The ball must not overlap the chassis, back plate or posts (1 mm of tolerance,
            so a ball put exactly at the dribbler offset passes), nor the roller unless it is
@@ -250,11 +261,20 @@ int sim_soccer_validate_init(const sim_soccer_params *p, const sim_soccer_init *
         int in_pocket = sim_soccer_pocket_contains(p, in->robot_x, in->robot_y, in->robot_phi,
                                                    in->ball_x, in->ball_y);
         if (!clear_chassis || !clear_plate || !clear_posts || !(clear_roller || in_pocket))
+        {
             problem = "ball overlaps the robot";
+            reason = SIM_RESET_OVERLAP;
+        }
     }
     if (why)
         *why = problem;
-    return problem ? SIM_E_INVALID : SIM_OK;
+    return reason;
+}
+
+int sim_soccer_validate_init(const sim_soccer_params *p, const sim_soccer_init *in,
+                             const char **why)
+{
+    return sim_soccer_init_reason(p, in, why) == SIM_RESET_OK ? SIM_OK : SIM_E_INVALID;
 }
 
 /* ---- building the world ------------------------------------------------------------------ */

@@ -122,6 +122,10 @@ void sim_soccer_destroy(sim_soccer *w);
  * is not NULL, a static string naming the first problem. */
 int sim_soccer_validate_init(const sim_soccer_params *p, const sim_soccer_init *init,
                              const char **why);
+/* The same checks, as the reason the plant publishes: SIM_RESET_OK or the SIM_RESET_* code
+ * of the first problem (sim_reset.h), named in *why if not NULL. */
+int sim_soccer_init_reason(const sim_soccer_params *p, const sim_soccer_init *init,
+                           const char **why);
 
 /* Rebuilds every body, joint and contact of the world from init (after validating it), so
  * the same init and the same commands give bit-identical trajectories. On error the world is

@@ -44,7 +44,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (DOMAIN.decode_ctrl(&plant, data, (uint32_t)size, &c) == 0 && c.op == SIM_PLANT_OP_RESET) {
         const char *why = NULL;
         const int rc = DOMAIN.reset(&plant, &why);
-        check(rc == 0 || (rc == -1 && why != NULL && why[0] != '\0'));
+        check(rc == 0 || (rc > 0 && why != NULL && why[0] != '\0'));
         if (rc == 0) {
 #ifdef FUZZ_ARM
             sim_arm_state s;

@@ -6,6 +6,7 @@ parameters (bound and chosen), predicted and executed duration; the total execut
 duration; success; and the refinement's wall time.
 """
 import math
+from types import SimpleNamespace
 
 from seamless import native
 from seamless.domain import arm, letters, soccer
@@ -51,8 +52,7 @@ def run_planned(session, scenario, mode, log_path=None):
     if scenario.plan.domain != "soccer" and chain is not None:
         # No ball to deliver: the robot must end where the last action was to take it.
         last = chain.actions[chain.n_actions - 1]
-        end_tick = trace.events[-1].end_tick if trace.events else None
-        final = next((s for s in trace.states if s.tick == end_tick), None)
+        final = final_world(trace)
         err = None if final is None else math.hypot(final.robot_x - last.value[4],
                                                     final.robot_y - last.value[5])
         ok = len(out["actions"]) == chain.n_actions and \
@@ -72,6 +72,24 @@ def run_planned(session, scenario, mode, log_path=None):
         trace.first_cmd_wall - trace.plan_request_wall,
     }
     return out
+
+
+def final_world(trace):
+    """The world at the chain's last tick (the end tick of its last event; with no event, the
+    latest tick): from the simulator's paused status, which reports that tick's state as the
+    simulator published it (trace.sim_final), so that a state lost on the way here costs
+    nothing; from the received state of that tick only when no such status came (an old
+    simulator). An object with tick, robot_x, robot_y, ball_x, ball_y; None if neither."""
+    end_tick = trace.events[-1].end_tick if trace.events else None
+    st = trace.sim_final
+    if st is not None and st.final_tick >= 0 and (end_tick is None or st.final_tick == end_tick):
+        return SimpleNamespace(tick=st.final_tick, robot_x=st.robot_x, robot_y=st.robot_y,
+                               ball_x=st.ball_x, ball_y=st.ball_y, source="sim_status")
+    # The plant runs on (commanded to stand still) until the pause arrives, a number of
+    # ticks that depends on the machine's load: the state of the end tick, not the last one.
+    if end_tick is not None:
+        return next((s for s in trace.states if s.tick == end_tick), None)
+    return trace.states[-1] if trace.states else None
 
 
 def _refinement_json(rep, mode):
@@ -140,8 +158,8 @@ def _predicted_total(actions):
 
 def summarise(scenario, mode, trace, log_path=None):
     """The episode's JSON from what the runtime and the simulator reported: the chain report
-    (the chain as executed, its free ranges), the events, the refinement reports, the
-    states."""
+    (the chain as executed, its free ranges), the events, the refinement reports, and the
+    simulator's final status (the world at the chain's last tick: final_world)."""
     reports = {rep.action_index: rep for rep in trace.refinements}
     chain = trace.chain_report
     if chain is None:
@@ -149,11 +167,7 @@ def summarise(scenario, mode, trace, log_path=None):
                            "(SR_CHAIN_REPORT) never arrived")
     actions = [_action_json(ev, chain.actions[ev.action_index], mode,
                             reports.get(ev.action_index)) for ev in trace.events]
-    # The world at the chain's last tick: the plant runs on (commanded to stand still) until
-    # the pause arrives, a number of ticks that depends on the machine's load.
-    end_tick = trace.events[-1].end_tick if trace.events else None
-    final = next((st for st in trace.states if st.tick == end_tick), None) \
-        if end_tick is not None else (trace.states[-1] if trace.states else None)
+    final = final_world(trace)   # the world at the chain's last tick
     goal_error = math.hypot(final.ball_x - scenario.goal.x, final.ball_y - scenario.goal.y) \
         if final is not None else None
     all_ok = (len(actions) == chain.n_actions and all(a["status"] == "SR_OK" for a in actions))

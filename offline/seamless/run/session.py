@@ -42,7 +42,35 @@ def lcm_urls(port=DEFAULT_PORT):
 
 
 class SessionError(RuntimeError):
-    """A process died or did not answer in time."""
+    """A process died or did not answer in time, or the simulator refused a reset."""
+
+
+# Why a simulator refuses a reset: sim_status_t.reset_status, RESET_* (sim/sim_reset.h).
+RESET_REASONS = {
+    "RESET_NOT_FINITE": "a value is NaN or infinite",
+    "RESET_BAD_DOMAIN": "the reset's domain is not the simulator's",
+    "RESET_BAD_MAX_TICKS": "max_ticks < 0",
+    "RESET_BAD_PROFILE": "a plant-profile value (actuation delay, sensor noise, wheel slip, "
+                         "ball rolling friction) is out of range",
+    "RESET_ROBOT_OUT_OF_FIELD": "the robot is outside the walls",
+    "RESET_BALL_OUT_OF_FIELD": "the ball is outside the walls",
+    "RESET_BAD_POSE": "robot_phi beyond +-4 pi",
+    "RESET_BAD_SPEED": "a speed (robot, ball or joint) is beyond its limit",
+    "RESET_OVERLAP": "the ball overlaps the robot",
+    "RESET_OUT_OF_STOPS": "a joint is outside its stops",
+    "RESET_WORLD_REFUSED": "the world refused it",
+}
+
+FINAL_STATUS_TIMEOUT = 1.0  # [s] to wait for the simulator's paused status of an episode
+FINAL_STATUS_RETRY = 0.1    # [s] between pauses asking for it
+
+
+def reset_reason(sr, code):
+    """'RESET_NAME (text)' of a sim_status_t.reset_status code."""
+    for name in RESET_REASONS:
+        if getattr(sr.sim_status_t, name, None) == code:
+            return f"{name} ({RESET_REASONS[name]})"
+    return f"reset_status {code}"
 
 
 @dataclass
@@ -57,6 +85,10 @@ class EpisodeTrace:
     raw_events: list = field(default_factory=list)   # ... and as received
     raw_states: list = field(default_factory=list)   # encoded srmsg.state_t of the epoch
     final_status: object = None                      # last srmsg.runtime_status_t of the chain
+    # The simulator's paused srmsg.sim_status_t of the epoch, reporting the world at
+    # sim_final.final_tick: the chain's end tick when the simulator still had it (None: no
+    # such status came, e.g. an old simulator; then the states tell, docs/protocol.md).
+    sim_final: object = None
     wall_time: float = 0.0
     timed_out: bool = False
     state_type: object = None
@@ -67,6 +99,7 @@ class EpisodeTrace:
     plan_request_wall: float = None
     plan_wall: float = None
     first_cmd_wall: float = None
+    sim_paused: list = field(default_factory=list)   # the paused sim_status_t of the epoch
 
     @property
     def states(self):
@@ -145,6 +178,10 @@ class Session:
         self._trace = None
         self._rt_status = None
         self._sim_status = None
+        self._sim_status_undecodable = 0  # statuses of another sim_status_t (old simulator)
+        # A test hook: a callable(tick) that says which states this process drops as if the
+        # network had lost them (test_final_status.py); None keeps every state.
+        self.drop_state = None
         self._log = None
         self._runtime_args = list(runtime_args) + (["--domain", "arm"] if domain == "arm"
                                                    else [])
@@ -276,7 +313,15 @@ class Session:
         self._rt_status = self.sr.runtime_status_t.decode(data)
 
     def _on_sim_status(self, channel, data):
-        self._sim_status = self.sr.sim_status_t.decode(data)
+        try:
+            st = self.sr.sim_status_t.decode(data)
+        except ValueError:   # another fingerprint: a simulator older than final_tick
+            self._sim_status_undecodable += 1
+            return
+        self._sim_status = st
+        t = self._trace
+        if t is not None and st.epoch == t.epoch and st.paused:
+            t.sim_paused.append(st)
 
     def _on_plan(self, channel, data):
         t = self._trace
@@ -300,6 +345,8 @@ class Session:
     def _on_state(self, channel, data):
         t = self._trace
         if t is not None and state_epoch(data) == t.epoch:
+            if self.drop_state is not None and self.drop_state(state_tick(data)):
+                return
             t.raw_states.append(data)
 
     # ---- episodes ---------------------------------------------------------------------------
@@ -323,8 +370,9 @@ class Session:
             self._trace = trace
             self._send_until(lambda: self._rt_is(chain.seq, sr.runtime_status_t.STATE_READY),
                              "SR_CHAIN", chain, "the runtime to accept the chain")
-            # The runtime leaves READY at the reset's first state.
-            self._send_until(lambda: self._rt_left_ready(chain.seq), "SR_SIM_CTRL", reset,
+            # The runtime leaves READY at the reset's first state; a refusal ends at once.
+            self._send_until(lambda: self._reset_refused(reset.seq) or
+                             self._rt_left_ready(chain.seq), "SR_SIM_CTRL", reset,
                              lambda: "the simulator's first state after the reset (a reset "
                              "the simulator finds invalid is counted in its n_malformed: "
                              f"{getattr(self._sim_status, 'n_malformed', '?')} so far)")
@@ -382,7 +430,8 @@ class Session:
         t0 = time.monotonic()
         self._trace = trace
         try:
-            self._send_until(lambda: trace.plan_request_wall is not None, "SR_SIM_CTRL", reset,
+            self._send_until(lambda: self._reset_refused(reset.seq) or
+                             trace.plan_request_wall is not None, "SR_SIM_CTRL", reset,
                              "the runtime's plan request after the reset (is it running "
                              "with --await-plan?)")
             self._run_to_end(trace, lambda: None if trace.plan is None else trace.plan.n_steps,
@@ -432,6 +481,10 @@ class Session:
             if poll is not None:
                 poll()
             self._handle(5 if poll is not None else 20)
+        # Pause at once: in lock-step the plant runs on (commanded zero speed) after the
+        # chain's end until the pause arrives, and the simulator remembers only its latest
+        # SIM_PLANT_HISTORY ticks for the status that reports the end tick.
+        self._pause(trace.epoch, -1)
         # The runtime publishes an action's event before the status that ends the chain,
         # but UDP may reorder: wait briefly for an event still in flight.
         end = time.monotonic() + 0.05
@@ -441,9 +494,50 @@ class Session:
         if self.lc_state is not None:
             self._catch_up_states(trace)
         trace.final_status = self._rt_status
+        self._await_final_status(trace)
+
+    def _reset_refused(self, seq):
+        """Raises SessionError naming the simulator's reason if it refused the reset of
+        `seq` (sim_status_t.reset_status, published at once on a refusal); else False."""
+        st = self._sim_status
+        if st is not None and st.reset_seq == seq and \
+                st.reset_status != self.sr.sim_status_t.RESET_OK:
+            raise SessionError(f"the simulator refused the reset (seq {seq}): "
+                               f"{reset_reason(self.sr, st.reset_status)}")
+        return False
+
+    def _pause(self, epoch, report_tick):
         pause = self.ctrl_type()
-        pause.op, pause.seq = self.ctrl_type.OP_PAUSE, trace.epoch
+        pause.op, pause.seq, pause.max_ticks = self.ctrl_type.OP_PAUSE, epoch, report_tick
         self._publish("SR_SIM_CTRL", pause)
+
+    def _await_final_status(self, trace):
+        """Pause the simulator asking for the world at the chain's end tick (OP_PAUSE's
+        max_ticks; -1: the latest) and wait for its paused status of the epoch, pausing
+        again every FINAL_STATUS_RETRY s, at most FINAL_STATUS_TIMEOUT s. The status is kept
+        in trace.sim_final when its final_tick is that tick (with no end tick, any one)."""
+        want = trace.events[-1].end_tick if trace.events else None
+
+        def match():
+            for st in reversed(trace.sim_paused):
+                if want is None or st.final_tick == want:
+                    return st
+            return None
+        deadline = time.monotonic() + FINAL_STATUS_TIMEOUT
+        while True:
+            self._pause(trace.epoch, -1 if want is None else want)
+            if self._sim_status is None and self._sim_status_undecodable:
+                return   # an old simulator: nothing to wait for
+            resend = min(deadline, time.monotonic() + FINAL_STATUS_RETRY)
+            while time.monotonic() < resend:
+                st = match()
+                if st is not None:
+                    trace.sim_final = st
+                    return
+                self._check_alive()
+                self._handle(5)
+            if time.monotonic() >= deadline:
+                return
 
     def _rt_left_ready(self, seq):
         st = self._rt_status
