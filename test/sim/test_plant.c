@@ -128,6 +128,32 @@ static void malformed_messages_are_counted_and_dropped(void **state)
     assert_int_equal(f->n_states, 1); /* nothing advanced */
 }
 
+static void spoil_overlap(srmsg_sim_ctrl_t *m)
+{
+    m->ball_x = m->robot_x; /* inside the chassis */
+    m->ball_y = m->robot_y;
+}
+
+static void spoil_friction(srmsg_sim_ctrl_t *m)
+{
+    m->ball_rolling_friction = 0.5;
+}
+
+static void spoil_robot_x(srmsg_sim_ctrl_t *m)
+{
+    m->robot_x = 30.0;
+}
+
+static void spoil_ball_y(srmsg_sim_ctrl_t *m)
+{
+    m->ball_y = NAN;
+}
+
+static void spoil_domain(srmsg_sim_ctrl_t *m)
+{
+    m->domain = 0;
+}
+
 static void bad_resets_are_counted_and_ignored(void **state)
 {
     fixture *f = *state;
@@ -153,11 +179,88 @@ static void bad_resets_are_counted_and_ignored(void **state)
     bad.actuation_delay = -1;
     send_ctrl(f, &bad);
 
+    /* Each refusal goes out at once on the status, with the reset's seq and its reason. */
+    struct {
+        void (*spoil)(srmsg_sim_ctrl_t *m);
+        int32_t reason;
+    } const cases[] = {
+        {spoil_overlap, SRMSG_SIM_STATUS_T_RESET_OVERLAP},
+        {spoil_friction, SRMSG_SIM_STATUS_T_RESET_BAD_PROFILE},
+        {spoil_robot_x, SRMSG_SIM_STATUS_T_RESET_ROBOT_OUT_OF_FIELD},
+        {spoil_ball_y, SRMSG_SIM_STATUS_T_RESET_NOT_FINITE},
+        {spoil_domain, SRMSG_SIM_STATUS_T_RESET_BAD_DOMAIN},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        bad = good;
+        bad.seq = 100 + (int32_t)k;
+        cases[k].spoil(&bad);
+        const int before = f->n_status;
+        send_ctrl(f, &bad);
+        assert_true(f->n_status > before);
+        assert_int_equal(f->status.reset_seq, 100 + (int32_t)k);
+        assert_int_equal(f->status.reset_status, cases[k].reason);
+        assert_int_equal(f->status.epoch, 14); /* the world of episode 14 stays */
+    }
+    /* An accepted reset clears the reason. */
+    srmsg_sim_ctrl_t again = good;
+    again.seq = 15;
+    start_episode(f, &again);
+    srmsg_sim_ctrl_t pause;
+    memset(&pause, 0, sizeof pause);
+    pause.op = SRMSG_SIM_CTRL_T_OP_PAUSE;
+    pause.max_ticks = -1;
+    send_ctrl(f, &pause);
+    assert_int_equal(f->status.reset_seq, 15);
+    assert_int_equal(f->status.reset_status, SRMSG_SIM_STATUS_T_RESET_OK);
+    start_episode(f, &good);
+
     sim_plant_get_counters(f->plant, &c1);
-    assert_int_equal(c1.n_malformed - c0.n_malformed, 4);
-    assert_int_equal(c1.n_reset, c0.n_reset);
+    assert_int_equal(c1.n_malformed - c0.n_malformed, 4 + 5);
+    assert_int_equal(c1.n_reset, c0.n_reset + 2); /* 15, then 14 again */
     assert_int_equal(sim_plant_epoch(f->plant), 14);
     assert_int_equal(f->n_states, 1);
+}
+
+/* The paused status reports the world of the tick an OP_PAUSE names (max_ticks >= 0) exactly
+ * as that tick's state reported it, else the latest tick's. */
+static void paused_status_reports_the_asked_tick(void **state)
+{
+    fixture *f = *state;
+    srmsg_sim_ctrl_t m = reset_msg(21, 1);
+    m.ball_x = 2.0;
+    start_episode(f, &m);
+    for (int64_t k = 0; k < 10; k++)
+        send_cmd(f, k, 21, 1.0, 0.5, 0);
+    assert_int_equal(f->n_states, 11);
+
+    srmsg_sim_ctrl_t pause;
+    memset(&pause, 0, sizeof pause);
+    pause.op = SRMSG_SIM_CTRL_T_OP_PAUSE;
+    pause.seq = 21;
+    pause.max_ticks = -1;
+    int before = f->n_status;
+    send_ctrl(f, &pause);
+    assert_int_equal(f->n_status, before + 1);
+    assert_true(f->status.paused);
+    assert_int_equal(f->status.epoch, 21);
+    assert_int_equal(f->status.tick, 10);
+    assert_int_equal(f->status.final_tick, 10); /* in lock-step: the last state sent */
+    assert_true(f->status.robot_x == f->states[10].robot_x);
+
+    pause.max_ticks = 4; /* again while paused: published again, for tick 4 */
+    send_ctrl(f, &pause);
+    assert_int_equal(f->n_status, before + 2);
+    const srmsg_state_t *s4 = &f->states[4];
+    assert_int_equal(f->status.final_tick, 4);
+    assert_true(f->status.robot_x == s4->robot_x && f->status.robot_y == s4->robot_y &&
+                f->status.robot_phi == s4->robot_phi && f->status.robot_v == s4->robot_v &&
+                f->status.ball_x == s4->ball_x && f->status.ball_y == s4->ball_y);
+    assert_true(f->status.robot_x != f->states[10].robot_x);
+
+    pause.max_ticks = 1000; /* not (yet) a tick of this epoch: the latest */
+    send_ctrl(f, &pause);
+    assert_int_equal(f->status.final_tick, 10);
+    assert_int_equal(f->n_states, 11); /* nothing advanced */
 }
 
 static void realtime_steps_with_the_wall_clock_and_brakes_without_commands(void **state)
@@ -340,6 +443,7 @@ int main(void)
         cmocka_unit_test(malformed_messages_are_counted_and_dropped),
         cmocka_unit_test(bad_resets_are_counted_and_ignored),
         cmocka_unit_test(pauses_after_max_ticks_and_on_request),
+        cmocka_unit_test(paused_status_reports_the_asked_tick),
         cmocka_unit_test(status_is_published_at_1_hz),
         cmocka_unit_test(realtime_steps_with_the_wall_clock_and_brakes_without_commands),
         cmocka_unit_test(episodes_over_lcm_are_deterministic),
