@@ -8,6 +8,8 @@ netns by test_final_status.py). Prints one JSON object with what it observed.
 2. A reset the Python loader would take but the simulator refuses (the ball overlapping the
    robot), sent through Session.run: a SessionError naming the reason, at once.
 3. The same for the arm: a joint outside its stops.
+4. The CLI (`seamless episode`) on a file the loader takes (its overlap check switched off
+   here) and the simulator refuses: `seamless: ...` naming the reason, exit 1, at once.
 """
 import json
 import sys
@@ -72,5 +74,26 @@ with Session(domain="arm") as s:
     path = letters.joint_path("L")
     c = arm.chain(path, mode=native.modes()["default"])
     out["arm_refused"] = refused(s, c, arm.reset_message(s.sr, (0.0, 10.0)), 3000)
+
+# 4. The CLI: a scenario file whose ball overlaps the robot, with the loader's own overlap
+# check switched off (it refuses such a file today), so that only the simulator refuses it.
+import contextlib
+import io
+import tempfile
+
+from seamless import cli
+from seamless.domain import scenario as scenario_module
+
+scenario_module.ball_overlap = lambda robot, ball: None
+doc = json.loads((ROOT / "scenarios" / "soccer" / "straight_run.json").read_text())
+doc["ball"] = {"x": doc["robot"]["x"], "y": doc["robot"]["y"]}
+with tempfile.TemporaryDirectory() as tmp:
+    path = Path(tmp) / "overlap.json"
+    path.write_text(json.dumps(doc))
+    err = io.StringIO()
+    t0 = time.monotonic()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        rc = cli.main(["episode", str(path)])
+    out["cli"] = {"rc": rc, "stderr": err.getvalue(), "seconds": time.monotonic() - t0}
 
 print(json.dumps(out))

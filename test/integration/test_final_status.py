@@ -30,3 +30,9 @@ def test_lost_final_states_do_not_fail_and_refused_resets_name_the_reason(netns_
     arm = out["arm_refused"]
     assert arm["error"] is not None and "RESET_OUT_OF_STOPS" in arm["error"], arm
     assert arm["seconds"] < 2.0, arm
+
+    cli = out["cli"]
+    assert cli["rc"] == 1, cli
+    assert cli["stderr"].startswith("seamless: the simulator refused the reset"), cli
+    assert "RESET_OVERLAP" in cli["stderr"] and "Traceback" not in cli["stderr"], cli
+    assert cli["seconds"] < 2.0 + 3.0, cli   # 2 s, and the two processes' start and end
