@@ -110,6 +110,8 @@ typedef struct {
     int64_t last_tick;
     int32_t last_status;
     int64_t n_state, n_chain, n_malformed, n_stale, n_publish_failed;
+    int64_t n_received;            /* every sr_bridge_handle call with a bridge and a channel,
+                                      whatever the channel and the outcome */
     int64_t n_malformed_reported; /* n_malformed in the last status published */
     /* The input checks (docs/protocol.md): states of another epoch while a chain ran
      * (answered with zero, not taken), states dropped because their utime went back within
@@ -151,7 +153,7 @@ sr_status sr_bridge_set_bindings(sr_bridge_t *bridge, const sr_plan_registry_t *
  * SR_BRIDGE_PLAN_REQUEST_US of wall time (docs/protocol.md). */
 sr_status sr_bridge_set_await_plan(sr_bridge_t *bridge, bool on);
 
-/* One received message. Unknown channels are ignored; anything that fails to decode is
+/* One received message, counted in n_received (any channel). Unknown channels are ignored; anything that fails to decode is
  * counted in n_malformed and dropped, as is a state of another domain, with a negative tick,
  * or older (utime) than the last state taken of its epoch; the epoch is checked first:
  * while a chain runs, a state of another epoch is answered with zero speed and not taken

@@ -278,6 +278,7 @@ static void publish_status(sr_bridge_t *b, int64_t wall_us)
         .n_chain = b->n_chain,
         .n_malformed = b->n_malformed,
         .n_stale = b->n_stale,
+        .n_received = b->n_received,
     };
     publish(b, b->ch.status, srmsg_runtime_status_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
     b->wall_last_status_us = wall_us;
@@ -476,6 +477,7 @@ sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suff
     b->last_tick = -1;
     b->last_status = SR_OK;
     b->n_state = b->n_chain = b->n_malformed = b->n_stale = b->n_publish_failed = 0;
+    b->n_received = 0;
     b->n_state_other_epoch = b->n_state_time_back = 0;
     b->have_clock = false;
     b->clock_epoch = -1;
@@ -861,6 +863,7 @@ sr_status sr_bridge_handle(sr_bridge_t *b, const char *channel, const void *buf,
 {
     if (b == NULL || channel == NULL)
         return SR_E_ARG;
+    b->n_received++;
     const bool arm = b->domain == SR_BRIDGE_ARM;
     if (strcmp(channel, b->ch.state) == 0)
         return arm ? handle_arm_state(b, buf, len, wall_us) : handle_state(b, buf, len, wall_us);

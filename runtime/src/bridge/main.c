@@ -1,4 +1,5 @@
 /* sr_runtime: the runtime as a process on LCM. Usage in docs/runtime.md. */
+#include <limits.h>
 #include <poll.h>
 #include <signal.h>
 #include <stdio.h>
@@ -16,6 +17,11 @@
 #include "sr/refine.h"
 #include "sr_bindings.h"
 #include "sr_models.h"
+
+/* liblcm keeps a queue per subscription and drops, silently, what arrives while it is full
+ * (its default: 30 messages). --lcm-queue raises it; the loop below drains every instance
+ * each iteration, at most a queue's worth of messages per instance. */
+#define SR_RUNTIME_LCM_QUEUE_DEFAULT 10000
 
 static volatile sig_atomic_t quit;
 static sr_bridge_t bridge; /* large (the refiners' workspaces, docs/runtime.md): static */
@@ -100,7 +106,7 @@ static void usage(FILE *f)
                "                  [--lcm-cmd URL] [--suffix S]\n"
                "                  [--refine-strategy compass|ga] [--refine-evals N]\n"
                "                  [--refine-deadline-us N] [--refine-seed N] [--await-plan]\n"
-               "                  [--quiet]\n"
+               "                  [--lcm-queue N] [--quiet]\n"
                "  --domain D    soccer (default: state_t/cmd_t on SR_STATE/SR_CMD, ...) or arm\n"
                "                (arm_state_t/arm_cmd_t, chains of reach actions, every channel\n"
                "                with the _ARM infix: SR_STATE_ARM, SR_CMD_ARM, SR_CHAIN_ARM, ...)\n"
@@ -114,6 +120,10 @@ static void usage(FILE *f)
                "  --refine-seed N    the refiner's seed (default 1)\n"
                "  --await-plan  no chain for a state's epoch: answer it with a stop and ask\n"
                "                for a plan on SR_PLAN_REQUEST (at most every 0.5 s; soccer only)\n"
+               "  --lcm-queue N  liblcm's queue capacity of every subscription, in messages\n"
+               "                (default 10000; liblcm's own is 30): a message that arrives while\n"
+               "                its subscription has N waiting is dropped inside liblcm, uncounted.\n"
+               "                Each loop iteration handles up to N waiting messages per instance\n"
                "  --quiet       no log output\n"
                "Runs chains from SR_CHAIN, and plans from SR_PLAN made into chains through the\n"
                "compiled binding tables, against states on SR_STATE (docs/protocol.md); with\n"
@@ -124,6 +134,7 @@ int main(int argc, char **argv)
 {
     const char *url = NULL, *state_url = NULL, *cmd_url = NULL, *suffix = "";
     int quiet = 0, await_plan = 0;
+    long long lcm_queue = SR_RUNTIME_LCM_QUEUE_DEFAULT;
     int32_t domain = SR_BRIDGE_SOCCER;
     sr_refine_opts_t ropts;
     sr_refine_opts_default(&ropts);
@@ -171,6 +182,13 @@ int main(int argc, char **argv)
                 ropts.deadline_us = v;
             else
                 ropts.seed = (uint64_t)v;
+        } else if (strcmp(argv[i], "--lcm-queue") == 0 && i + 1 < argc) {
+            lcm_queue = parse_count(argv[++i], 1);
+            if (lcm_queue < 0 || lcm_queue > INT_MAX) {
+                fprintf(stderr, "sr_runtime: --lcm-queue: %s is not a count from 1 to %d\n",
+                        argv[i], INT_MAX);
+                return 2;
+            }
         } else if (strcmp(argv[i], "--await-plan") == 0) {
             await_plan = 1;
         } else if (strcmp(argv[i], "--quiet") == 0) {
@@ -250,10 +268,20 @@ int main(int argc, char **argv)
     }
     /* Raw handlers: the bridge decodes into its own fixed storage. Never unsubscribed in a
      * handler (liblcm 1.3.1 crashes); lcm_destroy drops them. */
-    lcm_subscribe(lcms.state, bridge.ch.state, on_message, &bridge);
-    lcm_subscribe(lcms.bus, bridge.ch.chain, on_message, &bridge);
-    if (domain == SR_BRIDGE_SOCCER)
-        lcm_subscribe(lcms.bus, bridge.ch.plan, on_message, &bridge);
+    lcm_subscription_t *subs[3] = {
+        lcm_subscribe(lcms.state, bridge.ch.state, on_message, &bridge),
+        lcm_subscribe(lcms.bus, bridge.ch.chain, on_message, &bridge),
+        domain == SR_BRIDGE_SOCCER ? lcm_subscribe(lcms.bus, bridge.ch.plan, on_message, &bridge)
+                                   : NULL};
+    for (int i = 0; i < 3; ++i) {
+        if (i < 2 && subs[i] == NULL) {
+            fprintf(stderr, "sr_runtime: cannot subscribe\n");
+            destroy_lcms(&lcms);
+            return 1;
+        }
+        if (subs[i] != NULL)
+            lcm_subscription_set_queue_capacity(subs[i], (int)lcm_queue);
+    }
     if (!quiet)
         fprintf(stderr, "sr_runtime: listening on %s, %s%s%s%s\n", bridge.ch.state,
                 bridge.ch.chain, domain == SR_BRIDGE_SOCCER ? ", " : "",
@@ -272,13 +300,23 @@ int main(int argc, char **argv)
     int rc = 0;
     while (!quit && rc == 0) {
         const int n = poll(pfd, (nfds_t)n_in, poll_ms);
-        for (int i = 0; n > 0 && i < n_in; ++i) {
+        for (int i = 0; n > 0 && rc == 0 && i < n_in; ++i) {
             /* like select(): an error condition counts as readable, lcm_handle reports it */
-            if ((pfd[i].revents & (POLLIN | POLLERR | POLLHUP | POLLNVAL)) &&
-                ((pfd[i].revents & POLLNVAL) || lcm_handle(in[i]) != 0)) {
-                fprintf(stderr, "sr_runtime: lcm_handle failed\n");
-                rc = 1;
-                break;
+            if (!(pfd[i].revents & (POLLIN | POLLERR | POLLHUP | POLLNVAL)))
+                continue;
+            /* Drain: handle until none is waiting (liblcm's notify pipe is readable while its
+             * receive thread has queued messages), at most lcm_queue of them, so that the
+             * queues never fill between iterations and the watchdog below sees a backlog's
+             * states before it judges them late. */
+            for (long long k = 0; k < lcm_queue && rc == 0; ++k) {
+                if ((pfd[i].revents & POLLNVAL) || lcm_handle(in[i]) != 0) {
+                    fprintf(stderr, "sr_runtime: lcm_handle failed\n");
+                    rc = 1;
+                    break;
+                }
+                struct pollfd more = {.fd = pfd[i].fd, .events = POLLIN};
+                if (poll(&more, 1, 0) <= 0 || !(more.revents & POLLIN))
+                    break;
             }
         }
         if (rc == 0)
