@@ -291,6 +291,41 @@ static void test_protocol(void **state)
     assert_int_equal(sink.n_request, 0);
 }
 
+/* n_received: every message handed to the bridge, any channel and outcome; with states and
+ * chains only, n_received = n_state + n_chain + n_malformed (docs/protocol.md, "What is
+ * counted where"). */
+static void test_received(void **state)
+{
+    (void)state;
+    memset(&sink, 0, sizeof sink);
+    int64_t wall = 0;
+    sr_bridge_init(&bridge, "_t1", sink_publish, &sink, NULL, wall);
+    assert_int_equal(bridge.n_received, 0);
+    const int n = encode_chain(1, 3);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, wall), SR_OK);
+    srmsg_state_t m = a_state(0, 3);
+    send_state(&m, wall);
+    static const uint8_t junk[] = {1, 2, 3};
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_STATE_t1", junk, sizeof junk, wall),
+                     SR_E_DECODE);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", junk, sizeof junk, wall),
+                     SR_E_DECODE);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_STATE_t1", junk, 0, wall), SR_E_DECODE);
+    m = a_state(1, 3);
+    send_state(&m, wall + 10000);
+    assert_int_equal(bridge.n_received, 6);
+    assert_int_equal(bridge.n_received, bridge.n_state + bridge.n_chain + bridge.n_malformed);
+    /* a channel the bridge does not serve: received, nothing else */
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_OTHER_t1", junk, sizeof junk, wall), SR_OK);
+    assert_int_equal(bridge.n_received, 7);
+    assert_int_equal(bridge.n_malformed, 3);
+    assert_int_equal(sr_bridge_handle(NULL, "SR_STATE_t1", junk, sizeof junk, wall), SR_E_ARG);
+    sr_bridge_poll(&bridge, wall + 20000); /* the status carries it */
+    assert_int_equal(sink.status.n_received, 7);
+    assert_int_equal(sink.status.n_malformed, 3);
+    assert_int_equal(sink.status.n_state, 2);
+}
+
 static void test_stale(void **state)
 {
     (void)state;
@@ -1408,6 +1443,7 @@ int main(void)
         cmocka_unit_test(test_decode_state),
         cmocka_unit_test(test_decode_chain),
         cmocka_unit_test(test_protocol),
+        cmocka_unit_test(test_received),
         cmocka_unit_test(test_stale),
         cmocka_unit_test(test_decode_plan),
         cmocka_unit_test(test_await_plan),
