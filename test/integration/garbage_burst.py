@@ -12,6 +12,7 @@ the stale-input watchdog could fire. Prints one JSON object; test_garbage_burst.
 Usage: garbage_burst.py [LCM_URL_QUERY]  (default recv_buf_size=4194304; "" for none)
        garbage_burst.py garbage START URL  (the burst publisher; START: CLOCK_MONOTONIC, s)
 """
+import gc
 import json
 import os
 import random
@@ -190,7 +191,9 @@ try:
     seen["statuses"].clear()
     seen["cmd_ticks"].clear()
 
-    states = [state(tick, 5).encode() for tick in range(N_TICKS)]
+    # N_TICKS states, and more (up to 3 times as many) while the publisher is not done yet:
+    # the bursts always end before the stream does.
+    states = [state(tick, 5).encode() for tick in range(3 * N_TICKS)]
     start = time.monotonic() + 1.0   # the publisher makes its bursts meanwhile
     pub = subprocess.Popen([sys.executable, __file__, "garbage", repr(start), URL],
                            stdout=subprocess.PIPE, text=True,
@@ -198,7 +201,10 @@ try:
                                0, os.SCHED_OTHER, os.sched_param(0))) if RT else None)
     n_sent = 0
     sent_at = []                 # when each state left
-    for tick in range(N_TICKS):
+    gc.disable()                 # no collector pause in the stream
+    for tick in range(3 * N_TICKS):
+        if tick >= N_TICKS and pub.poll() is not None:
+            break
         deadline = start + tick * PERIOD
         while time.monotonic() < deadline:
             lc.handle_timeout(max(0, min(1, int((deadline - time.monotonic()) * 1e3))))
@@ -208,6 +214,7 @@ try:
         if time.monotonic() - T0 > WALL_LIMIT:
             raise SystemExit("the stream ran out of time")
     last_state = time.monotonic()
+    gc.enable()
     lc.publish("SR_CHAIN", final)    # at once: the runtime reports before it could go stale
     wait(lambda: seen["status"].chain_seq == 8, 3, "the final chain accepted")
     end = seen["status"]
@@ -221,7 +228,7 @@ try:
     # the states stopped. The send gap after it says whether the sender was late (a real gap
     # of SR_STALE_US, 15 ms) or the runtime was (the burst delayed the next state).
     gaps = [b - a for a, b in zip(sent_at, sent_at[1:])]
-    answered_at = {t: at for t, at in seen["cmd_ticks"] if 0 <= t < N_TICKS}
+    answered_at = {t: at for t, at in seen["cmd_ticks"] if 0 <= t < n_sent}
     stale = []
     for s in during:
         if s.state == sr.runtime_status_t.STATE_STALE:
@@ -238,11 +245,11 @@ try:
         n_chain=end.n_chain - base.n_chain,
         n_stale=end.n_stale - base.n_stale,
         states_during=sorted({s.state for s in during}),
-        answered=len({t for t, _ in seen["cmd_ticks"] if 0 <= t < N_TICKS}),
+        answered=len({t for t, _ in seen["cmd_ticks"] if 0 <= t < n_sent}),
         udp_rcvbuf_errors=after_udp["RcvbufErrors"] - before_udp["RcvbufErrors"],
         udp_in_errors=after_udp["InErrors"] - before_udp["InErrors"],
         max_gap_ms=round(max(gaps) * 1e3, 2),
-        n_gaps_over_15ms=sum(1 for x in gaps if x >= 0.015),
+        n_gaps_over_14ms=sum(1 for x in gaps if x >= 0.014),
         stale_events=stale,
         max_answer_ms=round(max(rtt) * 1e3, 2),
         max_burst_ms=g["max_burst_ms"],
