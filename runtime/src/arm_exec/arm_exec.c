@@ -122,8 +122,8 @@ static bool joints_finite(const sr_arm_exec_joints_t *s)
     return true;
 }
 
-/* The hold's command on s (anchored at s first when it is not). On an error *cmd is left
- * as it was. */
+/* The hold's command on s (anchored at s first when it is not). On an error (a state whose
+ * speeds overflow the arm's model) *cmd is the last command again, never a NaN. */
 static sr_status hold_step(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s,
                            sr_arm_exec_cmd_t *cmd)
 {
@@ -135,10 +135,9 @@ static sr_status hold_step(sr_arm_exec_t *exec, const sr_arm_exec_joints_t *s,
     sr_arm_exec_cmd_t out;
     if (st == SR_OK)
         st = sr_reach_step(&exec->hold, s->q, s->qdot, exec->cfg.dt, out.torque);
-    if (st == SR_OK) {
-        *cmd = out;
+    if (st == SR_OK)
         exec->last_cmd = out;
-    }
+    *cmd = exec->last_cmd;
     return st;
 }
 
@@ -273,7 +272,7 @@ static sr_status finish(sr_arm_exec_t *exec, sr_exec_state state, sr_status stat
     exec->hold_anchored = false;
     const sr_status result =
         sr_exec_chain_end_(&exec->log, state, status, "arm_exec: chain done, holding");
-    (void)hold_step(exec, s, cmd); /* s is finite and the config valid: it cannot fail */
+    (void)hold_step(exec, s, cmd); /* the chain's end is reported whatever the hold says */
     return result;
 }
 

@@ -225,24 +225,32 @@ sr_status sr_reach_step(sr_reach_t *r, const double q[SR_REACH_N_JOINTS],
         dj * qdot[SR_REACH_PAN] * qdot[SR_REACH_TILT],
         -0.5 * dj * qdot[SR_REACH_PAN] * qdot[SR_REACH_PAN] + c->gravity_torque * ct};
 
+    double e[SR_REACH_N_JOINTS], tau[SR_REACH_N_JOINTS];
     for (int i = 0; i < SR_REACH_N_JOINTS; ++i) {
-        const double e = qr[i] - q[i], ed = qdr[i] - qdot[i];
+        e[i] = qr[i] - q[i];
+        const double ed = qdr[i] - qdot[i];
         /* the mean reference acceleration over the period the torque is held for */
         const double ff = (qdr_next[i] - qdr[i]) / dt;
-        const double acc = ff + c->kp * e + c->kd * ed + c->ki * r->integ[i];
-        const double tau = inertia[i] * acc + c->viscous[i] * qdr[i] + bias[i];
+        const double acc = ff + c->kp * e[i] + c->kd * ed + c->ki * r->integ[i];
+        tau[i] = inertia[i] * acc + c->viscous[i] * qdr[i] + bias[i];
+        /* Finite but absurd measured speeds overflow the model (inf - inf): no torque is
+         * better than a wrong one, and nothing of the controller's state changes. */
+        if (!isfinite(tau[i]))
+            return SR_E_NOT_FINITE;
+    }
+    for (int i = 0; i < SR_REACH_N_JOINTS; ++i) {
         const double lim = c->torque_max[i];
-        r->saturated[i] = fabs(tau) > lim;
+        r->saturated[i] = fabs(tau[i]) > lim;
         /* Anti-windup: no integration that would push a clipped command further out. */
-        if (!(r->saturated[i] && tau * e > 0.0)) {
-            r->integ[i] += e * dt;
+        if (!(r->saturated[i] && tau[i] * e[i] > 0.0)) {
+            r->integ[i] += e[i] * dt;
             if (c->ki > 0.0)
                 r->integ[i] = clamp(r->integ[i], -c->i_max / c->ki, c->i_max / c->ki);
             else
                 r->integ[i] = 0.0;
         }
-        r->err[i] = e;
-        torque[i] = clamp(tau, -lim, lim);
+        r->err[i] = e[i];
+        torque[i] = clamp(tau[i], -lim, lim);
     }
     if (!r->holding) { /* a hold's reference never changes: its time stays at 0 */
         r->t += dt;
