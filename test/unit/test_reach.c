@@ -794,6 +794,16 @@ static void test_not_finite(void **state)
     assert_int_equal(sr_reach_step(&r, good_q, good_qd, -DT, tau), SR_E_ARG);
     assert_true(tau[0] == 7 && tau[1] == 7);
     assert_true(r.t == 0.0 && r.steps == 0); /* refused steps leave no trace */
+    /* Finite speeds the arm's model overflows on (velocity products: inf - inf). */
+    const double tilted[2] = {0.0, 0.5};   /* the pan's inertia then turns with the tilt */
+    const double huge[2][2] = {{1e300, 1e300}, {-1e300, 1e300}};
+    for (int k = 0; k < 2; ++k) {
+        const double integ0 = r.integ[0], integ1 = r.integ[1];
+        assert_int_equal(sr_reach_step(&r, tilted, huge[k], DT, tau), SR_E_NOT_FINITE);
+        assert_true(tau[0] == 7 && tau[1] == 7);
+        assert_true(r.integ[0] == integ0 && r.integ[1] == integ1);
+    }
+    assert_true(r.t == 0.0 && r.steps == 0);
     assert_int_equal(sr_reach_step(&r, good_q, good_qd, DT, tau), SR_OK);
 }
 
