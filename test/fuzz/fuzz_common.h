@@ -94,29 +94,30 @@ static void fz_init(int32_t domain)
 
 static uint8_t fz_buf[8192];
 
-/* A soccer state, encoded into fz_buf and handled at wall_us; returns the status. */
-__attribute__((unused)) static sr_status fz_send_state(const srmsg_state_t *m, int64_t wall_us)
+/* The n encoded bytes of a state of (tick, epoch) in fz_buf, handled at wall_us. */
+__attribute__((unused)) static sr_status fz_handle_state(int n, int64_t tick, int32_t epoch,
+                                                         int64_t wall_us)
 {
-    const int n = srmsg_state_t_encode(fz_buf, 0, (int)sizeof fz_buf, m);
     fz_check(n > 0);
-    fz_tick = m->tick;
-    fz_epoch = m->epoch;
+    fz_tick = tick;
+    fz_epoch = epoch;
     const sr_status st = sr_bridge_handle(&fz_bridge, fz_bridge.ch.state, fz_buf, (size_t)n,
                                           wall_us);
     fz_tick = -1;
     return st;
 }
 
+/* A soccer state, encoded into fz_buf and handled at wall_us; returns the status. */
+__attribute__((unused)) static sr_status fz_send_state(const srmsg_state_t *m, int64_t wall_us)
+{
+    return fz_handle_state(srmsg_state_t_encode(fz_buf, 0, (int)sizeof fz_buf, m), m->tick,
+                           m->epoch, wall_us);
+}
+
 __attribute__((unused)) static sr_status fz_send_arm_state(const srmsg_arm_state_t *m, int64_t wall_us)
 {
-    const int n = srmsg_arm_state_t_encode(fz_buf, 0, (int)sizeof fz_buf, m);
-    fz_check(n > 0);
-    fz_tick = m->tick;
-    fz_epoch = m->epoch;
-    const sr_status st = sr_bridge_handle(&fz_bridge, fz_bridge.ch.state, fz_buf, (size_t)n,
-                                          wall_us);
-    fz_tick = -1;
-    return st;
+    return fz_handle_state(srmsg_arm_state_t_encode(fz_buf, 0, (int)sizeof fz_buf, m), m->tick,
+                           m->epoch, wall_us);
 }
 
 /* Raw bytes on a channel of the bridge; a state channel's answer is checked against the

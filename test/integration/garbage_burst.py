@@ -26,6 +26,7 @@ from seamless.domain import soccer
 from seamless.domain.scenario import parse
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME
+from soccer_states import state
 
 N_TICKS = 300              # 3 s of states at 100 Hz
 PERIOD = 0.010
@@ -65,14 +66,6 @@ lc = lcm.LCM(URL)
 SCENARIO = {"format": "seamless-scenario/1", "domain": "soccer",
             "robot": {"x": 0.0, "y": 1.0, "phi": 0.0}, "ball": {"x": 3.0, "y": 1.0},
             "goal": {"x": 1.0, "y": 3.0, "phi": 2.6}}
-def state(tick, epoch, **over):
-    s = sr.state_t()
-    s.tick, s.epoch, s.utime, s.domain = tick, epoch, tick * 10000, sr.state_t.DOMAIN_SOCCER
-    s.robot_x, s.robot_y = 0.0, 1.0
-    s.ball_x, s.ball_y = 3.0, 1.0
-    for k, v in over.items():
-        setattr(s, k, v)
-    return s
 
 
 rng = random.Random(13)

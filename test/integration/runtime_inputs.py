@@ -14,6 +14,7 @@ from seamless.domain import soccer
 from seamless.domain.scenario import parse
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME
+from soccer_states import state
 
 sr = import_lcm_types()
 lc = lcm.LCM("udpm://239.255.76.67:7667?ttl=0")
@@ -37,16 +38,6 @@ def wait(cond, seconds, what):
             what = what() if callable(what) else what
             raise SystemExit(f"timed out waiting for {what} (runtime rc={proc.poll()})")
         lc.handle_timeout(5)
-
-
-def state(tick, epoch, **over):
-    s = sr.state_t()
-    s.tick, s.epoch, s.utime, s.domain = tick, epoch, tick * 10000, sr.state_t.DOMAIN_SOCCER
-    s.robot_x, s.robot_y = 0.0, 1.0
-    s.ball_x, s.ball_y = 3.0, 1.0
-    for k, v in over.items():
-        setattr(s, k, v)
-    return s
 
 
 try:
