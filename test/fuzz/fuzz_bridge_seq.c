@@ -10,33 +10,13 @@
  * Checked besides fz_publish's invariants: within one epoch the plant clock never goes back,
  * the counters only grow, and a state that is dropped gets no answer. */
 #include "fuzz_common.h"
+#include "fuzz_soccer_chain.h"
 
 static srmsg_chain_t chain_msg;
 
 static int encode_chain(int32_t seq, int32_t epoch, int8_t mode)
 {
-    memset(&chain_msg, 0, sizeof chain_msg);
-    chain_msg.seq = seq;
-    chain_msg.epoch = epoch;
-    chain_msg.mode = mode;
-    chain_msg.n_actions = 2;
-    const double va[8] = {0, 0, 0, 0, 2, 0, 0, 0}, vd[8] = {2, 0, 0, 0, 4, 0, 0, 0};
-    for (int a = 0; a < 2; ++a) {
-        srmsg_action_t *ma = &chain_msg.actions[a];
-        ma->type = a == 0 ? SRMSG_ACTION_T_ACTION_APPROACH_BALL : SRMSG_ACTION_T_ACTION_DRIBBLE_BALL;
-        ma->n_params = 8;
-        for (int i = 0; i < 8; ++i) {
-            ma->param_id[i] = (a == 0 ? (i < 4 ? 1 + i : 7 + i) : (i < 4 ? 11 + i : 17 + i));
-            ma->value[i] = a == 0 ? va[i] : vd[i];
-            ma->lo[i] = 0.0;
-            ma->hi[i] = 0.3;
-        }
-        /* approachBall's goal heading and speed free, dribbleBall's start ones likewise */
-        const int fh = a == 0 ? 6 : 2, fv = a == 0 ? 7 : 3;
-        ma->is_free[fh] = ma->is_free[fv] = 1;
-        ma->lo[fh] = -3.14159;
-        ma->hi[fh] = 3.14159;
-    }
+    fz_soccer_chain(&chain_msg, seq, epoch, mode);
     return srmsg_chain_t_encode(fz_buf, 0, (int)sizeof fz_buf, &chain_msg);
 }
 

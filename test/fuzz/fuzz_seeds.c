@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_soccer_chain.h"
 #include "sr_internal/lcm_msgs.h"
 #include "srmsg_arm_ctrl_t.h"
 #include "srmsg_sim_ctrl_t.h"
@@ -33,32 +34,6 @@ static srmsg_state_t state(int64_t k, int32_t e)
 }
 
 static srmsg_chain_t c;
-
-static void soccer_chain(int8_t mode)
-{
-    memset(&c, 0, sizeof c);
-    c.seq = 1;
-    c.epoch = 1;
-    c.mode = mode;
-    c.n_actions = 2;
-    const int32_t ia[8] = {1, 2, 3, 4, 11, 12, 13, 14}, id[8] = {11, 12, 13, 14, 21, 22, 23, 24};
-    const double va[8] = {0, 0, 0, 0, 2, 0, 0, 0}, vd[8] = {2, 0, 0, 0, 4, 0, 0, 0};
-    for (int a = 0; a < 2; ++a) {
-        srmsg_action_t *ma = &c.actions[a];
-        ma->type = a == 0 ? SRMSG_ACTION_T_ACTION_APPROACH_BALL : SRMSG_ACTION_T_ACTION_DRIBBLE_BALL;
-        ma->n_params = 8;
-        for (int i = 0; i < 8; ++i) {
-            ma->param_id[i] = a == 0 ? ia[i] : id[i];
-            ma->value[i] = a == 0 ? va[i] : vd[i];
-            ma->lo[i] = 0.0;
-            ma->hi[i] = 0.3;
-        }
-        const int fh = a == 0 ? 6 : 2, fv = a == 0 ? 7 : 3;
-        ma->is_free[fh] = ma->is_free[fv] = 1;
-        ma->lo[fh] = -3.14159;
-        ma->hi[fh] = 3.14159;
-    }
-}
 
 static void reach_chain(int8_t mode)
 {
@@ -106,7 +81,7 @@ int main(int argc, char **argv)
         }
     } else if (strcmp(t, "chain") == 0 || strcmp(t, "arm_chain") == 0) {
         for (int8_t mode = 0; mode < 3; ++mode) {
-            soccer_chain(mode);
+            fz_soccer_chain(&c, 1, 1, mode);
             write_seed(buf, srmsg_chain_t_encode(buf, 0, sizeof buf, &c));
             reach_chain(mode);
             write_seed(buf, srmsg_chain_t_encode(buf, 0, sizeof buf, &c));

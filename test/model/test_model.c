@@ -37,6 +37,20 @@ static sr_model_t model3(void)
     return m;
 }
 
+/* model3 reduced to one leaf with coefficients c over the domain [lo, hi]. */
+static sr_model_t one_leaf(const double *c, const double *lo, const double *hi)
+{
+    static const sr_model_node_t leaf[1] = {{SR_MODEL_LEAF, -1, -1, 0, 0.0}};
+    sr_model_t m = model3();
+    m.nodes = leaf;
+    m.n_nodes = 1;
+    m.n_leaves = 1;
+    m.coef = c;
+    m.x_min = lo;
+    m.x_max = hi;
+    return m;
+}
+
 static void test_walk(void **state)
 {
     (void)state;
@@ -62,17 +76,10 @@ static void test_walk(void **state)
 static void test_order_of_additions(void **state)
 {
     (void)state;
-    static const sr_model_node_t leaf[1] = {{SR_MODEL_LEAF, -1, -1, 0, 0.0}};
     static const double c[6] = {1e16, 1.0, -1.0, 1.0, 0.0, 0.0};
     static const double lo[5] = {-1e17, -1e17, -1e17, -1e17, -1e17};
     static const double hi[5] = {1e17, 1e17, 1e17, 1e17, 1e17};
-    sr_model_t m = model3();
-    m.nodes = leaf;
-    m.n_nodes = 1;
-    m.n_leaves = 1;
-    m.coef = c;
-    m.x_min = lo;
-    m.x_max = hi;
+    const sr_model_t m = one_leaf(c, lo, hi);
     assert_int_equal(sr_model_validate(&m), SR_OK);
     const double x[5] = {1.0, 1e16, 1.0, 0.0, 0.0};
     double y;
@@ -123,18 +130,11 @@ static void test_floor_at_zero(void **state)
 static void test_nan_is_infinitely_slow(void **state)
 {
     (void)state;
-    static const sr_model_node_t leaf[1] = {{SR_MODEL_LEAF, -1, -1, 0, 0.0}};
     static const double c[6] = {0.0, 1e300, -1e300, 0.0, 0.0, 0.0};
     /* Features 0 and 1 pinned at 1e17 by their domain: every input clamps to it. */
     static const double lo[5] = {1e17, 1e17, -1e17, -1e17, -1e17};
     static const double hi[5] = {1e17, 1e17, 1e17, 1e17, 1e17};
-    sr_model_t m = model3();
-    m.nodes = leaf;
-    m.n_nodes = 1;
-    m.n_leaves = 1;
-    m.coef = c;
-    m.x_min = lo;
-    m.x_max = hi;
+    const sr_model_t m = one_leaf(c, lo, hi);
     assert_int_equal(sr_model_validate(&m), SR_OK);
     const double x[5] = {1e17, 1e17, 0.0, 0.0, 0.0};
     double y;
