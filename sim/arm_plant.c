@@ -27,6 +27,7 @@ typedef struct arm_plant {
     srmsg_arm_ctrl_t ctrl; /* the control message last decoded */
     arm_cmd received;      /* the command last decoded */
     arm_cmd latest;        /* the command to apply */
+    srmsg_arm_state_t sent; /* the state last published, as it went out (for a resend) */
 } arm_plant;
 
 static int64_t arm_tick(const void *ctx)
@@ -59,7 +60,14 @@ static int arm_publish_state(void *ctx, lcm_t *lcm, const char *channel, int32_t
     world->tick = msg.tick;
     for (int i = 0; i < SIM_ARM_N_JOINTS && i < 2; i++)
         world->q[i] = msg.q[i];
+    p->sent = msg;
     return srmsg_arm_state_t_publish(lcm, channel, &msg);
+}
+
+static int arm_republish_state(void *ctx, lcm_t *lcm, const char *channel)
+{
+    const arm_plant *p = ctx;
+    return srmsg_arm_state_t_publish(lcm, channel, &p->sent);
 }
 
 static void arm_step(void *ctx, int stop)
@@ -183,6 +191,7 @@ static const sim_plant_domain arm_domain = {
     .step = arm_step,
     .tick = arm_tick,
     .publish_state = arm_publish_state,
+    .republish_state = arm_republish_state,
     .destroy = arm_destroy,
 };
 

@@ -26,6 +26,7 @@ typedef struct soccer_plant {
     srmsg_sim_ctrl_t ctrl; /* the control message last decoded */
     soccer_cmd received;   /* the command last decoded */
     soccer_cmd latest;     /* the command to apply */
+    srmsg_state_t sent;    /* the state last published, as it went out (for a resend) */
 
     double sensor_noise;
     sim_rng noise_rng;
@@ -93,7 +94,14 @@ static int soccer_publish_state(void *ctx, lcm_t *lcm, const char *channel, int3
     world->robot_v = msg.robot_v;
     world->ball_x = msg.ball_x;
     world->ball_y = msg.ball_y;
+    p->sent = msg;
     return srmsg_state_t_publish(lcm, channel, &msg);
+}
+
+static int soccer_republish_state(void *ctx, lcm_t *lcm, const char *channel)
+{
+    const soccer_plant *p = ctx;
+    return srmsg_state_t_publish(lcm, channel, &p->sent);
 }
 
 /* ---- stepping ---------------------------------------------------------------------------- */
@@ -253,6 +261,7 @@ static const sim_plant_domain soccer_domain = {
     .step = soccer_step,
     .tick = soccer_tick,
     .publish_state = soccer_publish_state,
+    .republish_state = soccer_republish_state,
     .destroy = soccer_destroy,
 };
 

@@ -63,6 +63,17 @@ struct sim_plant {
     /* what the states of the epoch's latest ticks reported, at tick % SIM_PLANT_HISTORY */
     sim_plant_snapshot history[SIM_PLANT_HISTORY];
     int64_t latest_tick; /* -1: no state of this epoch published */
+
+    /* lock-step: the current tick's state and its answer (SIM_PLANT_RESEND_*, _STALL_S) */
+    double state_first_wall; /* the current tick's state first went out */
+    double state_sent_wall;  /* ... and last went out (first or resent) */
+    double answer_wall;      /* the latest sign of the runtime for this tick: its state's
+                                first publish, or a stop that answered it */
+    int state_resent;        /* the state went out again: its answer is no round-trip sample */
+    int resends_unanswered;  /* resends since answer_wall */
+    int held;                /* a stop answered the tick (await-plan: the planner plans) */
+    double round_trip;       /* smoothed state-to-command time [s], 0: no sample yet */
+    int64_t stalled_tick;    /* the tick that got no answer in this epoch, -1: none */
     int64_t report_tick; /* the tick the status reports (an OP_PAUSE's); -1: the latest */
 };
 
@@ -97,6 +108,24 @@ static void publish_state(sim_plant *p)
         p->history[w.tick % SIM_PLANT_HISTORY] = w;
         p->latest_tick = w.tick;
     }
+    p->state_first_wall = p->state_sent_wall = p->answer_wall = now(p);
+    p->state_resent = 0;
+    p->resends_unanswered = 0;
+    p->held = 0;
+}
+
+/* Lock-step: twice the smoothed round trip, within the bounds; a held tick is only asked
+ * about now and then. */
+static double resend_period(const sim_plant *p)
+{
+    if (p->held)
+        return SIM_PLANT_RESEND_MAX_S;
+    return fmin(SIM_PLANT_RESEND_MAX_S, fmax(SIM_PLANT_RESEND_MIN_S, 2.0 * p->round_trip));
+}
+
+static int awaits_command(const sim_plant *p)
+{
+    return p->have_world && p->lockstep && !p->paused && p->latest_tick >= 0;
 }
 
 /* The world the status reports: report_tick's while remembered, else the latest. */
@@ -140,6 +169,11 @@ static void publish_status(sim_plant *p)
     }
     msg.reset_seq = p->reset_seq;
     msg.reset_status = p->reset_status;
+    msg.n_state = p->counters.n_state;
+    msg.n_state_resent = p->counters.n_state_resent;
+    msg.n_stall = p->counters.n_stall;
+    msg.stalled_tick = p->stalled_tick;
+    msg.round_trip = p->round_trip;
     srmsg_sim_status_t_publish(p->lcm, p->ch_status, &msg);
 }
 
@@ -182,6 +216,40 @@ static void run_realtime_ticks(sim_plant *p)
     }
 }
 
+/* Lock-step: the state of a tick whose command is late goes out again; a tick with no
+ * answer for SIM_PLANT_STALL_S pauses the plant, and its status names the tick. */
+static void resend_due(sim_plant *p)
+{
+    if (!awaits_command(p))
+        return;
+    const double t = now(p);
+    if (t - p->answer_wall >= SIM_PLANT_STALL_S &&
+        p->resends_unanswered >= SIM_PLANT_STALL_RESENDS) {
+        p->stalled_tick = current_tick(p);
+        p->counters.n_stall++;
+        char why[96];
+        snprintf(why, sizeof why, "stalled: no command for tick %lld in %.1f s",
+                 (long long)p->stalled_tick, SIM_PLANT_STALL_S);
+        pause_plant(p, why);
+        return;
+    }
+    if (t - p->state_sent_wall < resend_period(p))
+        return;
+    if (p->domain->republish_state(p->ctx, p->lcm_state, p->ch_state) == 0)
+        p->counters.n_state_resent++;
+    p->state_sent_wall = t;
+    p->state_resent = 1;
+    p->resends_unanswered++;
+}
+
+/* When resend_due has something to do next [s of the clock]. */
+static double resend_deadline(const sim_plant *p)
+{
+    if (!awaits_command(p))
+        return INFINITY;
+    return p->state_sent_wall + resend_period(p);
+}
+
 /* ---- handlers ---------------------------------------------------------------------------- */
 
 static void reset_plant(sim_plant *p, const sim_plant_ctrl *c)
@@ -202,6 +270,7 @@ static void reset_plant(sim_plant *p, const sim_plant_ctrl *c)
         p->history[i].tick = -1;
     p->latest_tick = -1;
     p->report_tick = -1;
+    p->stalled_tick = -1;
     p->have_world = 1;
     p->epoch = c->seq;
     p->lockstep = c->lockstep;
@@ -262,9 +331,22 @@ static void on_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
         return;
     }
     if (p->lockstep) {
-        if (c.stop || c.epoch != p->epoch || c.tick != current_tick(p)) {
+        if (c.epoch != p->epoch || c.tick != current_tick(p)) {
             p->counters.n_cmd_ignored++;
             return;
+        }
+        if (c.stop) {
+            /* The runtime holds this tick (it waits for a plan): alive, but no step. */
+            p->counters.n_cmd_ignored++;
+            p->held = 1;
+            p->answer_wall = now(p);
+            p->resends_unanswered = 0;
+            return;
+        }
+        if (!p->state_resent) {
+            /* A round trip sample (Karn: never one of a resent state, it is ambiguous). */
+            const double rtt = now(p) - p->state_first_wall;
+            p->round_trip = p->round_trip > 0.0 ? 0.875 * p->round_trip + 0.125 * rtt : rtt;
         }
         p->counters.n_cmd++;
         p->domain->latch_cmd(p->ctx, 0);
@@ -324,6 +406,7 @@ sim_plant *sim_plant_create_domain(const sim_plant_config *cfg, const sim_plant_
     p->reset_status = SIM_RESET_OK;
     p->latest_tick = -1;
     p->report_tick = -1;
+    p->stalled_tick = -1;
     return p;
 }
 
@@ -364,11 +447,13 @@ int sim_plant_spin(sim_plant *p, double timeout_s)
             p->tick_base_wall + (double)(current_tick(p) + 1) * p->domain->period;
         wait = fmin(wait, due - t);
     }
+    wait = fmin(wait, resend_deadline(p) - t);
     /* the control instance and, when it is another one, the command instance */
     if (sim_lcm_bus_wait(p->lcm, p->lcm_cmd, wait) != 0)
         return -1;
 
     run_realtime_ticks(p);
+    resend_due(p);
     t = now(p);
     if (t >= p->next_status_wall) {
         publish_status(p);

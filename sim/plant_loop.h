@@ -20,6 +20,18 @@ extern "C" {
                                         without a command */
 #define SIM_PLANT_MAX_SUFFIX 64
 
+/* Lock-step over a lossy link (docs/protocol.md): the current tick's state is sent again
+ * when its command is late, after twice the smoothed round trip, within these bounds; a tick
+ * that gets no answer at all for SIM_PLANT_STALL_S, in which its state went out again at
+ * least SIM_PLANT_STALL_RESENDS times, ends the episode (the plant pauses and its status
+ * names the tick): the count keeps a simulator that itself did not get the CPU for a while
+ * from blaming the runtime the moment it runs again. A tick held by the runtime (a stop
+ * that answers it: the planner plans) is asked about every SIM_PLANT_RESEND_MAX_S. */
+#define SIM_PLANT_RESEND_MIN_S 0.002
+#define SIM_PLANT_RESEND_MAX_S 0.050
+#define SIM_PLANT_STALL_S 0.5
+#define SIM_PLANT_STALL_RESENDS 10
+
 /* Monotonic wall clock [s]; injected so tests can drive the real-time mode. */
 typedef double (*sim_plant_clock_fn)(void *ctx);
 
@@ -40,7 +52,9 @@ typedef struct sim_plant_counters {
                               or while paused */
     int64_t n_malformed;   /* failed to decode or validate (including bad resets), dropped */
     int64_t n_reset;       /* resets accepted */
-    int64_t n_state;       /* states published */
+    int64_t n_state;       /* states published (resends not included) */
+    int64_t n_state_resent; /* lock-step: states sent again because their command was late */
+    int64_t n_stall;       /* lock-step: episodes ended because a tick got no answer */
 } sim_plant_counters;
 
 /* Either plant: sim_plant_create (plant.h) makes the soccer one, sim_arm_plant_create
@@ -140,6 +154,8 @@ typedef struct sim_plant_domain {
      * published. */
     int (*publish_state)(void *ctx, lcm_t *lcm, const char *channel, int32_t epoch,
                          sim_plant_snapshot *world);
+    /* Publishes the state last published again, byte for byte; 0 when published. */
+    int (*republish_state)(void *ctx, lcm_t *lcm, const char *channel);
     /* Frees what init made (a world that init did not make is NULL). */
     void (*destroy)(void *ctx);
 } sim_plant_domain;

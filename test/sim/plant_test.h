@@ -188,4 +188,65 @@ static void quit_ends_the_loop(void **state)
     assert_int_equal(rc, 0);
 }
 
+/* Lock-step over a lossy link: a state whose command is late goes out again, the same bytes;
+ * a tick that gets no answer for SIM_PLANT_STALL_S (and SIM_PLANT_STALL_RESENDS resends)
+ * pauses the plant, and the status names it. A simulator that was itself frozen (one jump
+ * of the clock) does not stall at once: the runtime gets its resends first. */
+static void lockstep_resends_late_states_and_stalls_without_answer(void **state)
+{
+    fixture *f = *state;
+    SIM_TEST_CTRL_T m = reset_msg(31, 1);
+    start_episode(f, &m);
+    sim_plant_counters c0, c1;
+    sim_plant_get_counters(f->plant, &c0);
+    f->clock += 0.5 * SIM_PLANT_RESEND_MIN_S;
+    pump(f);
+    assert_int_equal(f->n_states, 1);
+    f->clock += SIM_PLANT_RESEND_MIN_S;
+    pump(f);
+    assert_int_equal(f->n_states, 2);
+    assert_memory_equal(&f->states[1], &f->states[0], sizeof f->states[0]);
+    sim_plant_get_counters(f->plant, &c1);
+    assert_int_equal(c1.n_state_resent - c0.n_state_resent, 1);
+    assert_int_equal(c1.n_state - c0.n_state, 0); /* resends are not states */
+    /* The answer comes: the next tick, no resend of it yet. */
+    send_plain_cmd(f, 0, 31);
+    assert_int_equal(f->n_states, 3);
+    assert_int_equal(last_state(f)->tick, 1);
+
+    /* Frozen for 5 s, then running again: one resend, no stall. */
+    f->clock += 5.0;
+    pump(f);
+    assert_false(sim_plant_paused(f->plant));
+    assert_int_equal(f->n_states, 4);
+    /* No answer at all: resends, then the stall, then nothing more. */
+    const int stall_steps = (int)(SIM_PLANT_STALL_S / SIM_PLANT_RESEND_MIN_S) + 2;
+    for (int k = 0; k < stall_steps && !sim_plant_paused(f->plant); k++) {
+        f->clock += 1.01 * SIM_PLANT_RESEND_MIN_S;
+        pump(f);
+    }
+    assert_true(sim_plant_paused(f->plant));
+    assert_true(f->status.paused);
+    assert_int_equal(f->status.epoch, 31);
+    assert_int_equal(f->status.stalled_tick, 1);
+    assert_true(f->status.n_state_resent - c0.n_state_resent >= SIM_PLANT_STALL_RESENDS);
+    sim_plant_get_counters(f->plant, &c1);
+    assert_int_equal(c1.n_stall - c0.n_stall, 1);
+    const int n = f->n_states;
+    f->clock += 1.0;
+    pump(f);
+    assert_int_equal(f->n_states, n);
+    /* The next episode starts clean. */
+    m = reset_msg(32, 1);
+    start_episode(f, &m);
+    f->clock += 1.0;   /* the 1 Hz status */
+    pump(f);
+    assert_int_equal(f->status.epoch, 32);
+    assert_int_equal(f->status.stalled_tick, -1);
+    assert_true(f->status.round_trip >= 0.0);
+    SIM_TEST_CTRL_T pause = m;
+    pause.op = SIM_PLANT_OP_PAUSE;
+    send_ctrl(f, &pause);
+}
+
 #endif

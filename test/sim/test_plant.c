@@ -435,6 +435,31 @@ static void states_and_commands_on_their_own_instances(void **state)
     sim_plant_destroy(p);
 }
 
+/* A stop for the current tick holds it (await-plan: the planner plans): no stall however
+ * long, as long as each ask, every SIM_PLANT_RESEND_MAX_S, is answered. */
+static void a_held_tick_does_not_stall(void **state)
+{
+    fixture *f = *state;
+    srmsg_sim_ctrl_t m = reset_msg(33, 1);
+    start_episode(f, &m);
+    send_cmd(f, 0, 33, 0.0, 0.0, SRMSG_CMD_T_FLAG_STOP);
+    for (int k = 0; k < 100; k++) {   /* 2 s */
+        const int n = f->n_states;
+        f->clock += 0.02;
+        pump(f);
+        if (f->n_states > n)
+            send_cmd(f, 0, 33, 0.0, 0.0, SRMSG_CMD_T_FLAG_STOP);
+    }
+    assert_false(sim_plant_paused(f->plant));
+    assert_true(f->n_states > 1 + 30);  /* asked every 50 ms */
+    assert_int_equal(last_state(f)->tick, 0);
+    send_plain_cmd(f, 0, 33);
+    assert_int_equal(last_state(f)->tick, 1);
+    srmsg_sim_ctrl_t pause = m;
+    pause.op = SRMSG_SIM_CTRL_T_OP_PAUSE;
+    send_ctrl(f, &pause);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -449,6 +474,8 @@ int main(void)
         cmocka_unit_test(episodes_over_lcm_are_deterministic),
         cmocka_unit_test(sensor_noise_is_seeded),
         cmocka_unit_test(actuation_delay_applies_commands_late),
+        cmocka_unit_test(lockstep_resends_late_states_and_stalls_without_answer),
+        cmocka_unit_test(a_held_tick_does_not_stall),
         cmocka_unit_test(quit_ends_the_loop),
         cmocka_unit_test(states_and_commands_on_their_own_instances),
     };

@@ -1437,6 +1437,76 @@ static void test_extreme_times_do_not_overflow(void **state)
     srmsg_exec_event_t_decode_cleanup(&sink.exec[0]);
 }
 
+/* Lock-step over a lossy link: a state of the tick the latest command answered is the
+ * plant's resend (that command was lost). It gets the same command again, byte for byte,
+ * counted in n_cmd_resent; it is not taken again (the chain does not step twice), but it is
+ * fresh input for the watchdog (it ends STALE). */
+static void test_resent_state_answered_again(void **state)
+{
+    (void)state;
+    running_bridge();
+    srmsg_state_t m = a_state(1, 3);
+    assert_int_equal(handle_state_msg(&m, 1000), SR_OK);
+    const srmsg_cmd_t first = sink.cmd;
+    const int64_t n_state = bridge.n_state, clock = bridge.plant_time.now_us;
+    const int cmds = sink.n_cmd;
+    for (int k = 1; k <= 3; ++k) {
+        assert_int_equal(handle_state_msg(&m, 1000 + 100 * k), SR_OK);
+        assert_int_equal(sink.n_cmd, cmds + k);
+        assert_memory_equal(&sink.cmd, &first, sizeof first);
+    }
+    assert_int_equal(bridge.n_cmd_resent, 3);
+    assert_int_equal(bridge.n_state, n_state);
+    assert_int_equal(bridge.plant_time.now_us, clock);
+    assert_int_equal(bridge.n_malformed, 0);
+    /* The next tick is taken as usual. */
+    m = a_state(2, 3);
+    assert_int_equal(handle_state_msg(&m, 2000), SR_OK);
+    assert_int_equal(bridge.n_state, n_state + 1);
+    assert_true(sink.cmd.tick == 2 && sink.cmd.epoch == 3);
+    /* Stale, then the resend of tick 2 comes: running again, answered as before. */
+    const srmsg_cmd_t second = sink.cmd;
+    sr_bridge_poll(&bridge, 2000 + SR_STALE_US);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_STALE);
+    assert_true(sink.cmd.tick == SRMSG_CMD_T_TICK_NONE);
+    assert_int_equal(handle_state_msg(&m, 3000 + SR_STALE_US), SR_OK);
+    assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
+    assert_memory_equal(&sink.cmd, &second, sizeof second);
+    assert_int_equal(bridge.n_cmd_resent, 4);
+    /* The same tick of another epoch is no resend. */
+    m = a_state(2, 4);
+    assert_int_equal(handle_state_msg(&m, 4000 + SR_STALE_US), SR_OK);
+    assert_int_equal(bridge.n_cmd_resent, 4);
+    assert_true(sink.cmd.epoch == 4 && sink.cmd.v == 0.0);
+    /* The status reports the count. */
+    sr_bridge_poll(&bridge, 5000000);
+    assert_int_equal(sink.status.n_cmd_resent, 4);
+    /* Every command fits the kept answer. */
+    const srmsg_cmd_t c = {0};
+    const srmsg_arm_cmd_t a = {0};
+    assert_true(srmsg_cmd_t_encoded_size(&c) <= SR_BRIDGE_CMD_MAX);
+    assert_true(srmsg_arm_cmd_t_encoded_size(&a) <= SR_BRIDGE_CMD_MAX);
+}
+
+/* The arm bridge answers a resend the same way. */
+static void test_arm_resent_state_answered_again(void **state)
+{
+    (void)state;
+    memset(&arm_sink, 0, sizeof arm_sink);
+    assert_int_equal(sr_bridge_init_domain(&bridge, SR_BRIDGE_ARM, "_t1", arm_sink_publish,
+                                           &arm_sink, NULL, 0), SR_OK);
+    const arm_t a = arm_at(0.2, 0.1);
+    srmsg_arm_state_t m = an_arm_state(3, 2, &a);
+    assert_int_equal(send_arm_state(&m, 0), SR_OK);
+    const srmsg_arm_cmd_t first = arm_sink.cmd;
+    const int64_t n_state = bridge.n_state;
+    assert_int_equal(send_arm_state(&m, 100), SR_OK);
+    assert_int_equal(arm_sink.n_cmd, 2);
+    assert_memory_equal(&arm_sink.cmd, &first, sizeof first);
+    assert_int_equal(bridge.n_cmd_resent, 1);
+    assert_int_equal(bridge.n_state, n_state);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1459,6 +1529,8 @@ int main(void)
         cmocka_unit_test(test_utime_monotonic_per_epoch),
         cmocka_unit_test(test_frozen_utime_times_out),
         cmocka_unit_test(test_extreme_times_do_not_overflow),
+        cmocka_unit_test(test_resent_state_answered_again),
+        cmocka_unit_test(test_arm_resent_state_answered_again),
     };
     return cmocka_run_group_tests_name("bridge", tests, setup_bindings, NULL);
 }

@@ -58,7 +58,8 @@ def run_planned(session, scenario, mode, log_path=None):
         ok = len(out["actions"]) == chain.n_actions and \
             all(a["status"] == "SR_OK" for a in out["actions"])
         out.update(ball_goal_error=None, robot_goal_error=err,
-                   success=bool(ok and not trace.timed_out and err is not None
+                   success=bool(ok and not trace.timed_out and trace.lost is None
+                                and err is not None
                                 and err <= ROBOT_GOAL_TOLERANCE))
     b = bindings.by_id(trace.plan.domain)
     names = {i: b.operators[s.op].name for i, s in enumerate(trace.plan.steps[:trace.plan.n_steps])}
@@ -171,8 +172,8 @@ def summarise(scenario, mode, trace, log_path=None):
     goal_error = math.hypot(final.ball_x - scenario.goal.x, final.ball_y - scenario.goal.y) \
         if final is not None else None
     all_ok = (len(actions) == chain.n_actions and all(a["status"] == "SR_OK" for a in actions))
-    success = bool(all_ok and not trace.timed_out and goal_error is not None
-                   and goal_error <= BALL_GOAL_TOLERANCE)
+    success = bool(all_ok and not trace.timed_out and trace.lost is None
+                   and goal_error is not None and goal_error <= BALL_GOAL_TOLERANCE)
     # One tick = one control period; a lock-stepped episode's time is the plant's time.
     return {
         "scenario": scenario.name,
@@ -189,6 +190,8 @@ def summarise(scenario, mode, trace, log_path=None):
         "ball_goal_error": goal_error,
         "runtime_state": None if trace.final_status is None else int(trace.final_status.state),
         "timed_out": trace.timed_out,
+        "lost": trace.lost,
+        "link": trace.link,
         "ticks": 0 if final is None else int(final.tick),
         "predicted_total_duration": _predicted_total(actions),
         "refinement_wall_time": None if mode == "default" else
@@ -209,7 +212,8 @@ def run_letter(session, letter, mode="default", seq=None, velocities=None, centr
     max_ticks = 3000
     trace = session.run(c, arm.reset_message(sr, path[0]), max_ticks, seq=seq)
     evs = trace.events
-    ok = len(evs) == c.n_actions and all(e.status == 0 for e in evs) and not trace.timed_out
+    ok = len(evs) == c.n_actions and all(e.status == 0 for e in evs) and \
+        not trace.timed_out and trace.lost is None
     stops, jerk = arm.smoothness(trace.states, evs)
     free = {}
     for e in evs:
@@ -230,6 +234,7 @@ def run_letter(session, letter, mode="default", seq=None, velocities=None, centr
         "free_velocities": {str(k): v for k, v in sorted(free.items())},
         "refinement_wall_time": sum(r.wall_us for r in trace.refinements) * 1e-6,
         "refinement_status": sorted({status_name(r.status) for r in reports.values()}),
+        "lost": trace.lost, "link": trace.link,
         "actions": [{"index": e.action_index, "executed_duration": e.executed_duration,
                      "predicted_duration": e.predicted_duration,
                      "status": status_name(e.status)} for e in evs],

@@ -19,6 +19,7 @@ import lcm
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME, SR_SIM, SR_SIM_ARM, require_binaries
 from seamless.run import netns
+from seamless.run.relay import Link
 
 CONTROL_PERIOD = 0.010    # [s], docs/protocol.md
 
@@ -39,6 +40,14 @@ def lcm_urls(port=DEFAULT_PORT):
     state to the runtime only (and to this process when it records states) and each command
     to the simulator only. Pairs running side by side need ports 3 apart."""
     return lcm_url(port), lcm_url(port + 1), lcm_url(port + 2)
+
+
+def relay_urls(port=DEFAULT_PORT):
+    """With a relay in the middle (Session(relay=...)): the simulator publishes states on
+    port + 1 and the runtime hears them on port + 3; the runtime publishes commands on
+    port + 2 and the simulator hears them on port + 4. Returns (sim_state, runtime_state,
+    runtime_cmd, sim_cmd)."""
+    return lcm_url(port + 1), lcm_url(port + 3), lcm_url(port + 2), lcm_url(port + 4)
 
 
 class SessionError(RuntimeError):
@@ -62,6 +71,9 @@ RESET_REASONS = {
 }
 
 FINAL_STATUS_TIMEOUT = 1.0  # [s] to wait for the simulator's paused status of an episode
+# [s] the runtime may report its states stale before an episode ends as lost (the
+# simulator's own limit for a tick without a command is sim/plant_loop.h SIM_PLANT_STALL_S)
+STALE_LIMIT = 0.5
 FINAL_STATUS_RETRY = 0.1    # [s] between pauses asking for it
 
 
@@ -100,6 +112,12 @@ class EpisodeTrace:
     plan_wall: float = None
     first_cmd_wall: float = None
     sim_paused: list = field(default_factory=list)   # the paused sim_status_t of the epoch
+    # Why the episode could not go on, naming what was lost (None: it could): the simulator
+    # paused on a tick that got no command, or the runtime's states stopped.
+    lost: str = None
+    # What the link cost in this episode: states the simulator sent again, commands the
+    # runtime sent again, the simulator's smoothed round trip [s].
+    link: dict = field(default_factory=dict)
 
     @property
     def states(self):
@@ -136,7 +154,7 @@ def plan_node_args(task, goal, mode, url, suffix=""):
 class Session:
     def __init__(self, suffix="", url=None, log_dir=None, record_states=True,
                  spawn=True, state_url=None, cmd_url=None, cpus=None, runtime_args=(),
-                 domain="soccer"):
+                 domain="soccer", relay=None):
         """record_states: keep every state of an episode (trajectories, the final ball);
         babbling needs only the events and leaves the states to the two processes.
         spawn=False: drive a runtime and a plant that are already running (a robot on its
@@ -148,7 +166,9 @@ class Session:
         the other core costs an inter-processor interrupt, dear in a virtual machine.
         runtime_args: more options of sr_runtime (e.g. --await-plan for the planning path).
         domain: "soccer" (sr_sim) or "arm" (sr_sim_arm, sr_runtime --domain arm, the _ARM
-        channels, arm_state_t and arm_ctrl_t)."""
+        channels, arm_state_t and arm_ctrl_t).
+        relay: a seamless.run.relay.Link: states and commands pass through a relay process
+        that drops and delays them (relay_urls; spawned sessions on the default URLs only)."""
         if spawn and not netns.inside():
             raise SessionError("a Session opens LCM multicast sockets: run it inside a "
                                "private network namespace (seamless.run.netns)")
@@ -162,12 +182,20 @@ class Session:
         self._channel_domain = "_ARM" if domain == "arm" else ""
         self.state_type = self.sr.arm_state_t if domain == "arm" else self.sr.state_t
         self.ctrl_type = self.sr.arm_ctrl_t if domain == "arm" else self.sr.sim_ctrl_t
+        if relay is not None and not (spawn and url is None and state_url is None
+                                      and cmd_url is None):
+            raise SessionError("a relay needs a spawned session on the default URLs")
         if url is None:
             url, d_state, d_cmd = lcm_urls()
             state_url, cmd_url = state_url or d_state, cmd_url or d_cmd
         self.url = url
-        self.state_url = state_url or url
-        self.cmd_url = cmd_url or url
+        self.state_url = state_url or url    # where the simulator publishes states
+        self.cmd_url = cmd_url or url        # where the runtime publishes commands
+        # ... and where each one listens: the same, unless a relay sits in between.
+        self._rt_state_url, self._sim_cmd_url = self.state_url, self.cmd_url
+        self.relay = relay
+        if relay is not None:
+            self.state_url, self._rt_state_url, self.cmd_url, self._sim_cmd_url = relay_urls()
         self._tmp = tempfile.TemporaryDirectory(prefix="seamless-")
         self.log_dir = Path(log_dir or self._tmp.name)
         self.lc = lcm.LCM(self.url)
@@ -200,6 +228,9 @@ class Session:
                 self.lc_state = lcm.LCM(self.state_url)
                 self.lc_state.subscribe(self.channel("SR_STATE"), self._on_state)
                 self._fds = [self.lc_state.fileno(), self.lc.fileno()]
+        self._link_base = (0, 0)   # the counters of SR_SIM_STATUS and SR_RT_STATUS so far
+        if spawn and relay is not None:
+            self._start_relay(relay)
         if spawn:
             self._start("sim", SR_SIM_ARM if domain == "arm" else SR_SIM)
             self._start("runtime", SR_RUNTIME)
@@ -218,16 +249,52 @@ class Session:
         args = [str(exe), "--lcm", self.url, "--quiet"]
         if name == "runtime":
             args += self._runtime_args
-        if self.state_url != self.url:
-            args += ["--lcm-state", self.state_url]
-        if self.cmd_url != self.url:
-            args += ["--lcm-cmd", self.cmd_url]
+        state_url = self._rt_state_url if name == "runtime" else self.state_url
+        cmd_url = self.cmd_url if name == "runtime" else self._sim_cmd_url
+        if state_url != self.url:
+            args += ["--lcm-state", state_url]
+        if cmd_url != self.url:
+            args += ["--lcm-cmd", cmd_url]
         if self.suffix:
             args += ["--suffix", self.suffix]
         proc = subprocess.Popen(args, stdout=out, stderr=out)
         self._procs[name] = (proc, out)
         if self._cpus:
             os.sched_setaffinity(proc.pid, self._cpus)
+
+    def _start_relay(self, link):
+        import sys
+        out = open(self.log_dir / "relay.stderr", "wb")
+        self.relay_report = self.log_dir / "relay.json"
+        args = [sys.executable, "-m", "seamless.run.relay",
+                "--link", self.state_url, self._rt_state_url,
+                "--link", self.cmd_url, self._sim_cmd_url,
+                *link.args(), "--report", str(self.relay_report)]
+        self._procs["relay"] = (subprocess.Popen(args, stdout=out, stderr=out), out)
+        log = self.log_dir / "relay.stderr"
+        self._wait(lambda: b"relay: ready" in log.read_bytes(), timeout=20.0,
+                   what="the relay to come up")
+
+    def relay_counts(self):
+        """The relay's counters (relay.py's report), None without a relay."""
+        import json
+        if self.relay is None:
+            return None
+        try:
+            return json.loads(self.relay_report.read_text())
+        except (OSError, ValueError):
+            return None
+
+    def _runnable(self, name):
+        """Whether spawned process `name` is waiting for a CPU (state R): on a loaded machine
+        a process can wait half a second, and then it is late, not lost."""
+        if name not in self._procs:
+            return False
+        try:
+            stat = Path(f"/proc/{self._procs[name][0].pid}/stat").read_text()
+        except OSError:
+            return False
+        return stat[stat.rindex(")") + 2:].startswith("R")
 
     def _check_alive(self):
         for name, (proc, _) in self._procs.items():
@@ -465,13 +532,30 @@ class Session:
             return n if st.state == sr.runtime_status_t.STATE_DONE else \
                 min(n, st.action_index + 1)
 
+        stale_since = [None]
+
+        def states_stopped(st):
+            """The runtime has reported this chain's states stale for STALE_LIMIT."""
+            if st is None or st.chain_seq != trace.chain_seq or \
+                    st.state != sr.runtime_status_t.STATE_STALE:
+                stale_since[0] = None
+                return False
+            stale_since[0] = stale_since[0] or time.monotonic()
+            if time.monotonic() - stale_since[0] < STALE_LIMIT or self._runnable("sim"):
+                return False
+            trace.lost = (f"the states stopped: the runtime has had none for {STALE_LIMIT:g} s "
+                          f"after tick {st.last_tick} (STATE_STALE)")
+            return True
+
         def finished():
             st, want = self._rt_status, expected()
             if want is not None and st.chain_seq == trace.chain_seq and st.state in ended \
                     and len(trace.events) >= want:
                 return True
             sim = self._sim_status
-            return sim is not None and sim.epoch == trace.epoch and sim.paused
+            if sim is not None and sim.epoch == trace.epoch and sim.paused:
+                return True
+            return states_stopped(st)
 
         while not finished():
             if time.monotonic() > deadline:
@@ -494,7 +578,30 @@ class Session:
         if self.lc_state is not None:
             self._catch_up_states(trace)
         trace.final_status = self._rt_status
-        self._await_final_status(trace)
+        if trace.lost is None:   # else the simulator is silent: no status will come
+            self._await_final_status(trace)
+        self._judge_link(trace)
+
+    def _judge_link(self, trace):
+        """trace.link from the counters the simulator and the runtime reported, and
+        trace.lost when the simulator paused on a tick that got no command."""
+        sim = trace.sim_final or next((st for st in reversed(trace.sim_paused)), None)
+        rt = trace.final_status
+        if sim is None or rt is None:
+            return
+        resent = (sim.n_state_resent, rt.n_cmd_resent)
+        trace.link = {"states_resent": resent[0] - self._link_base[0],
+                      "commands_resent": resent[1] - self._link_base[1],
+                      "round_trip": sim.round_trip}
+        self._link_base = resent
+        stalled = [st for st in trace.sim_paused if st.stalled_tick >= 0]
+        if stalled and trace.lost is None:
+            t = stalled[0].stalled_tick
+            trace.lost = (f"lock-step stalled: the simulator got no command for tick {t} "
+                          "within its limit (SIM_PLANT_STALL_S), after "
+                          f"{trace.link['states_resent']} states of the episode were sent "
+                          "again (the states or commands were lost, or the runtime stopped "
+                          "answering)")
 
     def _reset_refused(self, seq):
         """Raises SessionError naming the simulator's reason if it refused the reset of

@@ -26,6 +26,8 @@ extern "C" {
 #define SR_BRIDGE_CHANNEL_MAX 64   /* longest channel name, suffix and NUL included */
 #define SR_BRIDGE_TX_MAX 2048      /* largest encoded message the bridge publishes: a
                                       chain_report_t of 8 actions (test_bridge checks it) */
+#define SR_BRIDGE_CMD_MAX 64       /* largest encoded command: an arm_cmd_t (test_bridge
+                                      checks it) */
 /* Await-plan mode: plan requests at most this often while no chain runs (wall time). */
 #define SR_BRIDGE_PLAN_REQUEST_US 500000
 
@@ -122,6 +124,16 @@ typedef struct {
     int64_t clock_utime;           /* ... and its utime */
     bool last_state_taken;         /* last_state was taken (not of another epoch) */
 
+    /* The latest answer, encoded: the command of the state (answer_epoch, answer_tick). A
+     * lock-stepped plant whose command was lost sends that state again; it gets this
+     * command again (n_cmd_resent), not a second step of the chain (docs/protocol.md). */
+    bool have_answer;
+    int32_t answer_epoch;
+    int64_t answer_tick;
+    size_t answer_len;
+    uint8_t answer[SR_BRIDGE_CMD_MAX];
+    int64_t n_cmd_resent;
+
     int64_t wall_last_state_us, wall_last_status_us, wall_last_stop_us;
     uint8_t tx[SR_BRIDGE_TX_MAX];
 } sr_bridge_t;
@@ -157,7 +169,9 @@ sr_status sr_bridge_set_await_plan(sr_bridge_t *bridge, bool on);
  * counted in n_malformed and dropped, as is a state of another domain, with a negative tick,
  * or older (utime) than the last state taken of its epoch; the epoch is checked first:
  * while a chain runs, a state of another epoch is answered with zero speed and not taken
- * (n_state_other_epoch). Returns the decode/validation status. */
+ * (n_state_other_epoch). A state of the epoch and tick the latest command answered is the
+ * plant's resend (the command was lost): that command goes out again (n_cmd_resent), the
+ * state is not taken again. Returns the decode/validation status. */
 sr_status sr_bridge_handle(sr_bridge_t *bridge, const char *channel, const void *buf,
                            size_t len, int64_t wall_us);
 

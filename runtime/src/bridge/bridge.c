@@ -20,6 +20,7 @@ _Static_assert(SR_ACTIONS_GOTO_POSE == SRMSG_ACTION_T_ACTION_GOTO_POSE, "ACTION_
 _Static_assert(SR_ACTIONS_APPROACH_BALL == SRMSG_ACTION_T_ACTION_APPROACH_BALL, "ACTION_APPROACH");
 _Static_assert(SR_ACTIONS_DRIBBLE_BALL == SRMSG_ACTION_T_ACTION_DRIBBLE_BALL, "ACTION_DRIBBLE");
 _Static_assert(SR_ACTIONS_REACH == SRMSG_ACTION_T_ACTION_REACH, "ACTION_REACH");
+_Static_assert(SRMSG_CMD_T_TICK_NONE == SRMSG_ARM_CMD_T_TICK_NONE, "one TICK_NONE");
 _Static_assert(SR_ARRAY_LEN(((srmsg_arm_state_t *)0)->q) == SR_REACH_N_JOINTS &&
                SR_ARRAY_LEN(((srmsg_arm_state_t *)0)->qdot) == SR_REACH_N_JOINTS &&
                SR_ARRAY_LEN(((srmsg_arm_cmd_t *)0)->torque) == SR_REACH_N_JOINTS,
@@ -211,6 +212,20 @@ static void publish(sr_bridge_t *b, const char *channel, int len)
         b->n_publish_failed++;
 }
 
+/* A command (encoded in tx, len bytes) goes out; one that answers a state (not an
+ * unsolicited stop) is kept, to be sent again if the plant resends that state. */
+static void publish_answer(sr_bridge_t *b, int64_t tick, int32_t epoch, int len)
+{
+    if (tick != SRMSG_CMD_T_TICK_NONE && len > 0 && (size_t)len <= sizeof b->answer) {
+        memcpy(b->answer, b->tx, (size_t)len);
+        b->answer_len = (size_t)len;
+        b->answer_tick = tick;
+        b->answer_epoch = epoch;
+        b->have_answer = true;
+    }
+    publish(b, b->ch.cmd, len);
+}
+
 static void publish_cmd(sr_bridge_t *b, int64_t tick, int32_t epoch, const sr_actions_cmd_t *c,
                         int8_t flags)
 {
@@ -218,7 +233,7 @@ static void publish_cmd(sr_bridge_t *b, int64_t tick, int32_t epoch, const sr_ac
         .utime = sr_clock_now_us(&b->clock), .tick = tick, .epoch = epoch,
         .v = c->v, .omega = c->omega, .flags = flags,
     };
-    publish(b, b->ch.cmd, srmsg_cmd_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
+    publish_answer(b, tick, epoch, srmsg_cmd_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
 }
 
 static void publish_arm_cmd(sr_bridge_t *b, int64_t tick, int32_t epoch,
@@ -228,7 +243,7 @@ static void publish_arm_cmd(sr_bridge_t *b, int64_t tick, int32_t epoch,
         .utime = sr_clock_now_us(&b->clock), .tick = tick, .epoch = epoch,
         .torque = {c->torque[0], c->torque[1]}, .flags = flags,
     };
-    publish(b, b->ch.cmd, srmsg_arm_cmd_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
+    publish_answer(b, tick, epoch, srmsg_arm_cmd_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
 }
 
 /* The unsolicited stop of stale inputs: zero speed, or zero torque with FLAG_STOP (the
@@ -279,6 +294,7 @@ static void publish_status(sr_bridge_t *b, int64_t wall_us)
         .n_malformed = b->n_malformed,
         .n_stale = b->n_stale,
         .n_received = b->n_received,
+        .n_cmd_resent = b->n_cmd_resent,
     };
     publish(b, b->ch.status, srmsg_runtime_status_t_encode(b->tx, 0, (int)sizeof b->tx, &m));
     b->wall_last_status_us = wall_us;
@@ -483,6 +499,11 @@ sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suff
     b->clock_epoch = -1;
     b->clock_utime = 0;
     b->last_state_taken = false;
+    b->have_answer = false;
+    b->answer_epoch = -1;
+    b->answer_tick = -1;
+    b->answer_len = 0;
+    b->n_cmd_resent = 0;
     b->wall_last_state_us = wall_us;
     b->wall_last_stop_us = wall_us;
     b->await_plan = false;
@@ -602,6 +623,27 @@ static sr_status screen_state(sr_bridge_t *b, int32_t epoch, int64_t utime)
         return SR_E_TIME_BACK;
     }
     return SR_OK;
+}
+
+/* The plant sent the state of (epoch, tick) again: the answer was lost on its way. */
+static bool resent_state(const sr_bridge_t *b, int32_t epoch, int64_t tick)
+{
+    return b->have_answer && epoch == b->answer_epoch && tick == b->answer_tick;
+}
+
+/* The kept answer again. The state is fresh input (the plant is there and waits), so it
+ * feeds the stale-input watchdog and ends STALE, but the chain does not step twice. */
+static void answer_again(sr_bridge_t *b, int32_t epoch, int64_t wall_us)
+{
+    b->n_cmd_resent++;
+    if (b->answer_len > sizeof b->tx || b->publish(b->publish_ctx, b->ch.cmd, b->answer,
+                                                   b->answer_len) != 0)
+        b->n_publish_failed++;
+    if (epoch == b->chain_epoch) {
+        b->wall_last_state_us = wall_us;
+        if (b->state == SRMSG_RUNTIME_STATUS_T_STATE_STALE)
+            set_state(b, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING, wall_us);
+    }
 }
 
 /* Whether the chain answers an accepted state of `epoch`: states come again (STALE ends),
@@ -730,6 +772,10 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
     if (st != SR_OK)
         return dropped(b, st, "bridge: state dropped (malformed, not finite, another "
                               "domain or a negative tick)");
+    if (resent_state(b, m.epoch, m.tick)) {
+        answer_again(b, m.epoch, wall_us);
+        return SR_OK;
+    }
     const sr_status sc = screen_state(b, m.epoch, m.utime);
     if (SR_FAILED(sc))
         return dropped(b, sc, "bridge: state dropped (utime older than its epoch's last)");
@@ -778,6 +824,10 @@ static sr_status handle_arm_state(sr_bridge_t *b, const void *buf, size_t len, i
     if (st != SR_OK)
         return dropped(b, st, "bridge: arm state dropped (malformed, not finite or a "
                               "negative tick)");
+    if (resent_state(b, m.epoch, m.tick)) {
+        answer_again(b, m.epoch, wall_us);
+        return SR_OK;
+    }
     const sr_status sc = screen_state(b, m.epoch, m.utime);
     if (SR_FAILED(sc))
         return dropped(b, sc, "bridge: arm state dropped (utime older than its epoch's last)");
