@@ -121,6 +121,13 @@ check-models: all
 bench: all bench-models bench-refine
 	@$(PY) -m seamless.study.bench
 
+# The soak test (docs/soak.md): 10,000 lock-step soccer episodes in the three modes through
+# one simulator and one runtime, both cores loaded; failures, false failures and the RSS of
+# sr_sim and sr_runtime over time (build/soak/report.json). Not part of `make test`.
+.PHONY: soak
+soak: all
+	@$(VENV)/bin/seamless soak --out $(BUILD)/soak/report.json
+
 .PHONY: clean
 clean:
 	rm -rf $(BUILD)

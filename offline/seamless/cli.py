@@ -248,6 +248,66 @@ def _cmd_bindings(args):
     return 0
 
 
+def _cmd_soak(args):
+    import os
+    import signal
+    import subprocess
+    from seamless.study import soak
+    if args.out:   # checked before anything starts: no traceback at the end of a long run
+        out = Path(args.out)
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            if out.is_dir() or not os.access(out.parent, os.W_OK):
+                raise OSError(f"{out} is a directory or not writable")
+        except OSError as exc:
+            print(f"seamless: soak: --out: {exc}", file=sys.stderr)
+            return 2
+    if not netns.inside():
+        # As reexec_inside, but forwarding SIGTERM to the child (SIGINT from a terminal
+        # reaches both): the soak stops its load workers and its session, and reports.
+        argv = list(sys.argv)
+        if argv[0].endswith("__main__.py"):
+            argv[0:1] = ["-m", "seamless"]
+        env = dict(os.environ, **{netns.ENV_FLAG: "1"})
+        child = subprocess.Popen(netns.command([sys.executable, *argv]), env=env)
+
+        def forward(signum, frame):
+            if child.poll() is None:
+                child.send_signal(signum)
+        old = {s: signal.signal(s, forward) for s in (signal.SIGINT, signal.SIGTERM)}
+        try:
+            # The child bounds itself by --time-limit; this wait is a backstop.
+            try:
+                return child.wait(timeout=args.time_limit + 300.0)
+            except subprocess.TimeoutExpired:
+                child.kill()
+                child.wait()
+                print(f"seamless: soak: the run passed its time limit ({args.time_limit:g} s) "
+                      "by 300 s and was killed", file=sys.stderr)
+                return 1
+        finally:
+            for s, h in old.items():
+                signal.signal(s, h)
+    res = soak.run(episodes=args.episodes, seed=args.seed, load=args.load,
+                   time_limit=args.time_limit, scenarios=args.scenarios,
+                   sample_every=args.sample_every,
+                   progress=lambda m: print(m, file=sys.stderr, flush=True))
+    print(soak.text_report(res))
+    if args.out:
+        try:
+            with open(args.out, "w") as f:
+                json.dump(res, f, indent=2)
+                f.write("\n")
+        except OSError as exc:
+            print(f"seamless: soak: --out: {exc}", file=sys.stderr)
+            return 1
+        print(f"report: {args.out}")
+    stopped = res["stopped_early"] or ""
+    if stopped.endswith("received"):
+        return 130
+    return 1 if res["false_failures"] or (stopped and "time limit" not in stopped) else 0
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="seamless", description=(
         "seamless: subgoal refinement for robot action chains. Every verb that talks LCM "
@@ -368,6 +428,27 @@ def _parser():
     x.add_argument("--no-figures", action="store_true", help="skip the figures")
     x.add_argument("--json", action="store_true", help="print the results as JSON")
     x.set_defaults(func=_cmd_experiment)
+
+    sk = verbs.add_parser("soak", help="many lock-step soccer episodes in all three modes "
+                          "through one simulator and one runtime, with both cores loaded: "
+                          "failures, false failures (a repeat that differs from its "
+                          "scenario's first run) and the processes' RSS over time")
+    sk.add_argument("--episodes", type=_integer(1), default=10_000,
+                    help="episodes, >= 1 (default 10000)")
+    sk.add_argument("--scenarios", type=_integer(1), default=50,
+                    help="distinct scenarios cycled with the three modes, >= 1 (default 50)")
+    sk.add_argument("--seed", type=int, default=1,
+                    help="seed of the scenario generator (its own stream; default 1)")
+    sk.add_argument("--load", action=argparse.BooleanOptionalAction, default=True,
+                    help="load every core with a busy-loop worker during the run "
+                    "(default: --load)")
+    sk.add_argument("--sample-every", type=_integer(1), default=100, metavar="K",
+                    help="sample the RSS every K episodes, >= 1 (default 100)")
+    sk.add_argument("--time-limit", type=_positive_seconds, default=6 * 3600.0, metavar="S",
+                    help="bound on the whole run [s wall], > 0 (default 21600); the "
+                    "episodes not run by then are reported")
+    sk.add_argument("--out", metavar="FILE", help="write the JSON report here")
+    sk.set_defaults(func=_cmd_soak)
     return p
 
 
