@@ -437,8 +437,8 @@ def _parser():
                     help="episodes, >= 1 (default 10000)")
     sk.add_argument("--scenarios", type=_integer(1), default=50,
                     help="distinct scenarios cycled with the three modes, >= 1 (default 50)")
-    sk.add_argument("--seed", type=int, default=1,
-                    help="seed of the scenario generator (its own stream; default 1)")
+    sk.add_argument("--seed", type=_integer(0), default=1,
+                    help="seed of the scenario generator, >= 0 (its own stream; default 1)")
     sk.add_argument("--load", action=argparse.BooleanOptionalAction, default=True,
                     help="load every core with a busy-loop worker during the run "
                     "(default: --load)")

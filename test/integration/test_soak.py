@@ -53,6 +53,8 @@ def test_a_repeat_that_differs_is_named():
     (["--episodes", "ten"], "expected an integer"),
     (["--time-limit", "-1"], "seconds > 0"),
     (["--sample-every", "0"], "out of range"),
+    (["--seed", "-1"], "out of range"),
+    (["--scenarios", "0"], "out of range"),
     (["--out", "/proc/no/such/report.json"], "--out"),
 ])
 def test_bad_options_exit_2(cli, args, message):

@@ -271,7 +271,12 @@ def run(episodes=DEFAULT_EPISODES, seed=DEFAULT_SEED, load=True,
     try:
         if load:
             load_procs = Load(os.cpu_count() or 2, time_limit + 60.0)
-        session = Session(record_states=False)
+        try:
+            session = Session(record_states=False)
+        except OSError as exc:    # e.g. a signal interrupting LCM's select as it comes up
+            raise RuntimeError(f"the Session did not come up: {type(exc).__name__}: {exc}"
+                               + (f" ({signalled[0]} received)" if signalled else "")) \
+                from None
         pids = session_pids(session)
         signal.pthread_sigmask(signal.SIG_BLOCK, stop_sigs)
         blocked = True
@@ -317,18 +322,16 @@ def run(episodes=DEFAULT_EPISODES, seed=DEFAULT_SEED, load=True,
             n_deadline_hits += hit
             got = outcome(result, trace)
             got["deadline_hit"] = hit          # not compared: the reason says so
+            if trace.timed_out and time.monotonic() >= deadline - 1e-3:
+                stopped = f"time limit ({time_limit:g} s) reached during episode {i}"
+                done = i                       # cut by the limit: not counted
+                break
             if not got["success"]:
                 n_failures += 1
                 if len(failures) < MAX_LISTED:
                     failures.append({**where, "reason": failure_class(result)})
             reason = None
             if trace.timed_out:
-                if time.monotonic() >= deadline - 1e-3:
-                    stopped = f"time limit ({time_limit:g} s) reached during episode {i}"
-                    done = i
-                    if not got["success"]:
-                        n_failures -= 1
-                    break
                 reason = "timed out"
             elif got["ball_final"] is None:
                 reason = "no final status from the simulator (sim_final)"
