@@ -51,6 +51,10 @@ WARMUP_SHARE = 0.10           # the RSS baseline: the first sample at or after 1
 RSS_GOAL_PERCENT = 1.0        # the goal reported against: growth after warm-up below 1 %
 DEFAULT_TIME_LIMIT = 6 * 3600.0
 MAX_LISTED = 10               # failures and false failures listed with their reason
+# The refinement ends at its evaluation budget, not at the wall-clock deadline (5 ms by
+# default): on a loaded machine the deadline changes the refiner's answer, and a repeat
+# would differ from its reference for a reason that is not the plumbing under test.
+SOAK_RUNTIME_ARGS = ("--refine-deadline-us", "1000000")
 MAX_CONSECUTIVE_ERRORS = 20   # SessionErrors in a row (processes alive) before giving up
 EPISODE_WALL_MIN = 5.0        # [s] the least wall time an episode is given near the limit
 
@@ -272,7 +276,7 @@ def run(episodes=DEFAULT_EPISODES, seed=DEFAULT_SEED, load=True,
         if load:
             load_procs = Load(os.cpu_count() or 2, time_limit + 60.0)
         try:
-            session = Session(record_states=False)
+            session = Session(record_states=False, runtime_args=SOAK_RUNTIME_ARGS)
         except OSError as exc:    # e.g. a signal interrupting LCM's select as it comes up
             raise RuntimeError(f"the Session did not come up: {type(exc).__name__}: {exc}"
                                + (f" ({signalled[0]} received)" if signalled else "")) \
