@@ -128,6 +128,13 @@ bench: all bench-models bench-refine
 soak: all
 	@$(VENV)/bin/seamless soak --out $(BUILD)/soak/report.json
 
+# The fault table (docs/faults.md): episodes under lost and delayed messages, killed
+# processes, a flood of valid states and a garbage burst (build/faults/report.json, and the
+# table on stdout). Not part of `make test`.
+.PHONY: faults
+faults: all
+	@$(VENV)/bin/seamless faults --out $(BUILD)/faults/report.json
+
 .PHONY: clean
 clean:
 	rm -rf $(BUILD)

@@ -73,6 +73,8 @@ struct sim_plant {
     int resends_unanswered;  /* resends since answer_wall */
     int held;                /* a stop answered the tick (await-plan: the planner plans) */
     double round_trip;       /* smoothed state-to-command time [s], 0: no sample yet */
+    double resend_after;     /* the resend period: 2 round trips, doubled at each resend
+                                until the next clean sample (Karn), within the bounds */
     int64_t stalled_tick;    /* the tick that got no answer in this epoch, -1: none */
     int64_t report_tick; /* the tick the status reports (an OP_PAUSE's); -1: the latest */
 };
@@ -96,6 +98,8 @@ static void log_line(const sim_plant *p, const char *what, const char *detail)
 
 /* ---- publishing ------------------------------------------------------------------------ */
 
+static void publish_status(sim_plant *p);
+
 static void publish_state(sim_plant *p)
 {
     sim_plant_snapshot w;
@@ -109,18 +113,27 @@ static void publish_state(sim_plant *p)
         p->latest_tick = w.tick;
     }
     p->state_first_wall = p->state_sent_wall = p->answer_wall = now(p);
+    if (p->stalled_tick >= 0) {
+        p->stalled_tick = -1; /* the answer came after all: said at once */
+        publish_status(p);
+    }
     p->state_resent = 0;
     p->resends_unanswered = 0;
     p->held = 0;
 }
 
-/* Lock-step: twice the smoothed round trip, within the bounds; a held tick is only asked
- * about now and then. */
+/* Lock-step: when a late state goes out again; a held tick is only asked about now and
+ * then. The period backs off at each resend and stays backed off until a tick is answered
+ * without one: a link slower than the period would otherwise carry every state twice or
+ * more, and a loaded relay or runtime fall further behind (congestion collapse). */
 static double resend_period(const sim_plant *p)
 {
-    if (p->held)
-        return SIM_PLANT_RESEND_MAX_S;
-    return fmin(SIM_PLANT_RESEND_MAX_S, fmax(SIM_PLANT_RESEND_MIN_S, 2.0 * p->round_trip));
+    return p->held ? SIM_PLANT_RESEND_MAX_S : p->resend_after;
+}
+
+static double bounded_period(double s)
+{
+    return fmin(SIM_PLANT_RESEND_MAX_S, fmax(SIM_PLANT_RESEND_MIN_S, s));
 }
 
 static int awaits_command(const sim_plant *p)
@@ -223,15 +236,14 @@ static void resend_due(sim_plant *p)
     if (!awaits_command(p))
         return;
     const double t = now(p);
-    if (t - p->answer_wall >= SIM_PLANT_STALL_S &&
+    if (p->stalled_tick < 0 && t - p->answer_wall >= SIM_PLANT_STALL_S &&
         p->resends_unanswered >= SIM_PLANT_STALL_RESENDS) {
+        /* Reported at once; whoever drives the episode judges (a runtime that is only late
+         * still answers, and the stall ends). The resends go on. */
         p->stalled_tick = current_tick(p);
         p->counters.n_stall++;
-        char why[96];
-        snprintf(why, sizeof why, "stalled: no command for tick %lld in %.1f s",
-                 (long long)p->stalled_tick, SIM_PLANT_STALL_S);
-        pause_plant(p, why);
-        return;
+        log_line(p, "stalled", "no command for the current tick");
+        publish_status(p);
     }
     if (t - p->state_sent_wall < resend_period(p))
         return;
@@ -240,6 +252,7 @@ static void resend_due(sim_plant *p)
     p->state_sent_wall = t;
     p->state_resent = 1;
     p->resends_unanswered++;
+    p->resend_after = bounded_period(2.0 * p->resend_after);
 }
 
 /* When resend_due has something to do next [s of the clock]. */
@@ -341,12 +354,17 @@ static void on_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
             p->held = 1;
             p->answer_wall = now(p);
             p->resends_unanswered = 0;
+            if (p->stalled_tick >= 0) {
+                p->stalled_tick = -1;
+                publish_status(p);
+            }
             return;
         }
         if (!p->state_resent) {
             /* A round trip sample (Karn: never one of a resent state, it is ambiguous). */
             const double rtt = now(p) - p->state_first_wall;
             p->round_trip = p->round_trip > 0.0 ? 0.875 * p->round_trip + 0.125 * rtt : rtt;
+            p->resend_after = bounded_period(2.0 * p->round_trip);
         }
         p->counters.n_cmd++;
         p->domain->latch_cmd(p->ctx, 0);
@@ -407,6 +425,7 @@ sim_plant *sim_plant_create_domain(const sim_plant_config *cfg, const sim_plant_
     p->latest_tick = -1;
     p->report_tick = -1;
     p->stalled_tick = -1;
+    p->resend_after = SIM_PLANT_RESEND_MIN_S;
     return p;
 }
 

@@ -21,14 +21,16 @@ extern "C" {
 #define SIM_PLANT_MAX_SUFFIX 64
 
 /* Lock-step over a lossy link (docs/protocol.md): the current tick's state is sent again
- * when its command is late, after twice the smoothed round trip, within these bounds; a tick
- * that gets no answer at all for SIM_PLANT_STALL_S, in which its state went out again at
- * least SIM_PLANT_STALL_RESENDS times, ends the episode (the plant pauses and its status
- * names the tick): the count keeps a simulator that itself did not get the CPU for a while
- * from blaming the runtime the moment it runs again. A tick held by the runtime (a stop
- * that answers it: the planner plans) is asked about every SIM_PLANT_RESEND_MAX_S. */
+ * when its command is late, after twice the smoothed round trip (doubled at each resend
+ * until a tick is answered without one), within these bounds. A tick that gets no answer
+ * at all for SIM_PLANT_STALL_S, in which its state went out again at least
+ * SIM_PLANT_STALL_RESENDS times, is reported at once (sim_status_t.stalled_tick) and the
+ * resends go on: the session judges whether the episode is lost. The count keeps a
+ * simulator that itself did not get the CPU for a while from reporting the moment it runs
+ * again. A tick held by the runtime (a stop that answers it: the planner plans) is asked
+ * about every SIM_PLANT_RESEND_MAX_S. */
 #define SIM_PLANT_RESEND_MIN_S 0.002
-#define SIM_PLANT_RESEND_MAX_S 0.050
+#define SIM_PLANT_RESEND_MAX_S 0.030
 #define SIM_PLANT_STALL_S 0.5
 #define SIM_PLANT_STALL_RESENDS 10
 

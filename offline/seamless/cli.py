@@ -70,6 +70,15 @@ def _cmd_demo(args):
     return demo.run(args.scenarios, json_out=args.json)
 
 
+def _cmd_faults(args):
+    from seamless.study import faults
+    again = netns.reexec_inside()
+    if again is not None:
+        return again
+    faults.main(out=args.out, quick=args.quick)
+    return 0
+
+
 def _cmd_babble(args):
     from seamless.learn import babble
     if args.external is None:   # simulators here: in a private network namespace
@@ -327,6 +336,13 @@ def _parser():
     d.add_argument("scenarios", nargs="*", help="scenario files (default: scenarios/soccer)")
     d.add_argument("--json", action="store_true", help="print the results as JSON")
     d.set_defaults(func=_cmd_demo)
+
+    fl = verbs.add_parser("faults", help="the fault table: episodes under lost and delayed "
+                          "messages, killed processes, floods and garbage (docs/faults.md)")
+    fl.add_argument("--out", help="write the report as JSON to this file")
+    fl.add_argument("--quick", action="store_true",
+                    help="fewer episodes per row (a smoke test of the harness)")
+    fl.set_defaults(func=_cmd_faults)
 
     b = verbs.add_parser("babble", help="execute an action for random parameters and log it")
     b.add_argument("--domain", choices=["soccer"], default="soccer")

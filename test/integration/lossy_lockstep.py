@@ -74,10 +74,10 @@ with Session() as s:
     out["after_stops"] = soccer_episodes(s)[:3]
 with Session(relay=Link(LOSS, 0.0, SEED)) as s:
     out["lossy"] = soccer_episodes(s)
-    out["relay"] = s.relay_counts()
+out["relay"] = s.relay_final
 with Session(domain="arm") as s:
     out["arm_reference"] = letter(s)
 with Session(domain="arm", relay=Link(LOSS, 0.0, SEED)) as s:
     out["arm_lossy"] = letter(s)
-    out["arm_relay"] = s.relay_counts()
+out["arm_relay"] = s.relay_final
 print(json.dumps(out))

@@ -189,10 +189,11 @@ static void quit_ends_the_loop(void **state)
 }
 
 /* Lock-step over a lossy link: a state whose command is late goes out again, the same bytes;
- * a tick that gets no answer for SIM_PLANT_STALL_S (and SIM_PLANT_STALL_RESENDS resends)
- * pauses the plant, and the status names it. A simulator that was itself frozen (one jump
- * of the clock) does not stall at once: the runtime gets its resends first. */
-static void lockstep_resends_late_states_and_stalls_without_answer(void **state)
+ * a tick that gets no answer for SIM_PLANT_STALL_S (and SIM_PLANT_STALL_RESENDS resends) is
+ * reported at once (stalled_tick) while the resends go on, and the report ends when the
+ * answer comes. A simulator that was itself frozen (one jump of the clock) does not report
+ * at once: the runtime gets its resends first. */
+static void lockstep_resends_late_states_and_reports_a_stall(void **state)
 {
     fixture *f = *state;
     SIM_TEST_CTRL_T m = reset_msg(31, 1);
@@ -209,41 +210,44 @@ static void lockstep_resends_late_states_and_stalls_without_answer(void **state)
     sim_plant_get_counters(f->plant, &c1);
     assert_int_equal(c1.n_state_resent - c0.n_state_resent, 1);
     assert_int_equal(c1.n_state - c0.n_state, 0); /* resends are not states */
-    /* The answer comes: the next tick, no resend of it yet. */
+    /* The answer comes: the next tick. */
     send_plain_cmd(f, 0, 31);
     assert_int_equal(f->n_states, 3);
     assert_int_equal(last_state(f)->tick, 1);
 
-    /* Frozen for 5 s, then running again: one resend, no stall. */
+    /* Frozen for 5 s, then running again: one resend, no report. */
+    const int statuses = f->n_status;
     f->clock += 5.0;
     pump(f);
-    assert_false(sim_plant_paused(f->plant));
     assert_int_equal(f->n_states, 4);
-    /* No answer at all: resends, then the stall, then nothing more. */
-    const int stall_steps = (int)(SIM_PLANT_STALL_S / SIM_PLANT_RESEND_MIN_S) + 2;
-    for (int k = 0; k < stall_steps && !sim_plant_paused(f->plant); k++) {
-        f->clock += 1.01 * SIM_PLANT_RESEND_MIN_S;
+    assert_int_equal(f->n_status, statuses + 1); /* the 1 Hz status only */
+    assert_int_equal(f->status.stalled_tick, -1);
+    /* No answer at all: the resends back off, then the report, and the resends go on. */
+    for (int k = 0; k < 1000 && f->status.stalled_tick < 0; k++) {
+        f->clock += 0.001;
         pump(f);
     }
-    assert_true(sim_plant_paused(f->plant));
-    assert_true(f->status.paused);
-    assert_int_equal(f->status.epoch, 31);
     assert_int_equal(f->status.stalled_tick, 1);
+    assert_int_equal(f->status.epoch, 31);
+    assert_false(f->status.paused);
     assert_true(f->status.n_state_resent - c0.n_state_resent >= SIM_PLANT_STALL_RESENDS);
     sim_plant_get_counters(f->plant, &c1);
     assert_int_equal(c1.n_stall - c0.n_stall, 1);
+    /* the period backed off to its bound: at most one resend per SIM_PLANT_RESEND_MAX_S */
     const int n = f->n_states;
-    f->clock += 1.0;
-    pump(f);
-    assert_int_equal(f->n_states, n);
-    /* The next episode starts clean. */
-    m = reset_msg(32, 1);
-    start_episode(f, &m);
-    f->clock += 1.0;   /* the 1 Hz status */
-    pump(f);
-    assert_int_equal(f->status.epoch, 32);
+    for (int k = 0; k < 10; k++) {
+        f->clock += 0.1 * SIM_PLANT_RESEND_MAX_S;
+        pump(f);
+    }
+    assert_int_equal(f->n_states, n + 1);
+    /* The answer comes after all: the report ends at once. */
+    const int before = f->n_status;
+    send_plain_cmd(f, 1, 31);
+    assert_int_equal(last_state(f)->tick, 2);
+    assert_int_equal(f->n_status, before + 1);
     assert_int_equal(f->status.stalled_tick, -1);
-    assert_true(f->status.round_trip >= 0.0);
+    sim_plant_get_counters(f->plant, &c1);
+    assert_int_equal(c1.n_stall - c0.n_stall, 1);
     SIM_TEST_CTRL_T pause = m;
     pause.op = SIM_PLANT_OP_PAUSE;
     send_ctrl(f, &pause);

@@ -324,7 +324,7 @@ int main(void)
         cmocka_unit_test(realtime_stale_commands_bring_a_safe_stop),
         cmocka_unit_test(realtime_holds_until_the_first_command),
         cmocka_unit_test(episodes_over_lcm_are_deterministic),
-        cmocka_unit_test(lockstep_resends_late_states_and_stalls_without_answer),
+        cmocka_unit_test(lockstep_resends_late_states_and_reports_a_stall),
         cmocka_unit_test(quit_ends_the_loop),
         cmocka_unit_test(channels_carry_the_arm_suffix),
     };

@@ -474,7 +474,7 @@ int main(void)
         cmocka_unit_test(episodes_over_lcm_are_deterministic),
         cmocka_unit_test(sensor_noise_is_seeded),
         cmocka_unit_test(actuation_delay_applies_commands_late),
-        cmocka_unit_test(lockstep_resends_late_states_and_stalls_without_answer),
+        cmocka_unit_test(lockstep_resends_late_states_and_reports_a_stall),
         cmocka_unit_test(a_held_tick_does_not_stall),
         cmocka_unit_test(quit_ends_the_loop),
         cmocka_unit_test(states_and_commands_on_their_own_instances),

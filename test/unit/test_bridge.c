@@ -1473,14 +1473,19 @@ static void test_resent_state_answered_again(void **state)
     assert_int_equal(bridge.state, SRMSG_RUNTIME_STATUS_T_STATE_RUNNING);
     assert_memory_equal(&sink.cmd, &second, sizeof second);
     assert_int_equal(bridge.n_cmd_resent, 4);
-    /* The same tick of another epoch is no resend. */
+    /* The same tick of another epoch is no resend, and its answer (zero: the chain runs in
+     * epoch 3) does not replace the kept one: tick 2 of epoch 3 again gets that. */
     m = a_state(2, 4);
     assert_int_equal(handle_state_msg(&m, 4000 + SR_STALE_US), SR_OK);
     assert_int_equal(bridge.n_cmd_resent, 4);
     assert_true(sink.cmd.epoch == 4 && sink.cmd.v == 0.0);
+    m = a_state(2, 3);
+    assert_int_equal(handle_state_msg(&m, 4500 + SR_STALE_US), SR_OK);
+    assert_int_equal(bridge.n_cmd_resent, 5);
+    assert_memory_equal(&sink.cmd, &second, sizeof second);
     /* The status reports the count. */
     sr_bridge_poll(&bridge, 5000000);
-    assert_int_equal(sink.status.n_cmd_resent, 4);
+    assert_int_equal(sink.status.n_cmd_resent, 5);
     /* Every command fits the kept answer. */
     const srmsg_cmd_t c = {0};
     const srmsg_arm_cmd_t a = {0};

@@ -285,16 +285,18 @@ class Session:
         except (OSError, ValueError):
             return None
 
-    def _runnable(self, name):
-        """Whether spawned process `name` is waiting for a CPU (state R): on a loaded machine
-        a process can wait half a second, and then it is late, not lost."""
-        if name not in self._procs:
-            return False
-        try:
-            stat = Path(f"/proc/{self._procs[name][0].pid}/stat").read_text()
-        except OSError:
-            return False
-        return stat[stat.rindex(")") + 2:].startswith("R")
+    def _late(self):
+        """Whether a process this session spawned is waiting for a CPU (state R in /proc):
+        on a loaded machine one can wait half a second, and then the episode is late, not
+        lost."""
+        for proc, _ in self._procs.values():
+            try:
+                stat = Path(f"/proc/{proc.pid}/stat").read_text()
+            except OSError:
+                continue
+            if stat[stat.rindex(")") + 2:].startswith("R"):
+                return True
+        return False
 
     def _check_alive(self):
         for name, (proc, _) in self._procs.items():
@@ -417,8 +419,10 @@ class Session:
             t.raw_states.append(data)
 
     # ---- episodes ---------------------------------------------------------------------------
-    def run(self, chain, reset, max_ticks, log_path=None, wall_timeout=None, seq=None):
-        """Run one chain from one reset in lock-step; returns an EpisodeTrace.
+    def run(self, chain, reset, max_ticks, log_path=None, wall_timeout=None, seq=None,
+            lockstep=True):
+        """Run one chain from one reset in lock-step (or, lockstep=False, in real time: the
+        fault experiments' failsafe rows); returns an EpisodeTrace.
 
         `chain` is an srmsg.chain_t and `reset` an srmsg.sim_ctrl_t (OP_RESET) without
         seq/epoch: both are stamped here (with `seq`, unique within the session, or the next
@@ -427,7 +431,7 @@ class Session:
         sr = self.sr
         self._seq = self._seq + 1 if seq is None else seq
         epoch = chain.seq = chain.epoch = reset.seq = self._seq
-        reset.op, reset.lockstep, reset.max_ticks = self.ctrl_type.OP_RESET, True, max_ticks
+        reset.op, reset.lockstep, reset.max_ticks = self.ctrl_type.OP_RESET, lockstep, max_ticks
         trace = EpisodeTrace(chain_seq=chain.seq, epoch=epoch, state_type=self.state_type)
         self._log = lcm.EventLog(str(log_path), "w", overwrite=True) if log_path else None
         t0 = time.monotonic()
@@ -541,10 +545,20 @@ class Session:
                 stale_since[0] = None
                 return False
             stale_since[0] = stale_since[0] or time.monotonic()
-            if time.monotonic() - stale_since[0] < STALE_LIMIT or self._runnable("sim"):
+            if time.monotonic() - stale_since[0] < STALE_LIMIT or self._late():
                 return False
             trace.lost = (f"the states stopped: the runtime has had none for {STALE_LIMIT:g} s "
                           f"after tick {st.last_tick} (STATE_STALE)")
+            return True
+
+        def stalled(sim):
+            """The simulator reports a tick of this epoch that got no command."""
+            if sim is None or sim.epoch != trace.epoch or sim.stalled_tick < 0 or self._late():
+                return False
+            trace.lost = (f"lock-step stalled: the simulator got no command for tick "
+                          f"{sim.stalled_tick} within its limit (SIM_PLANT_STALL_S) after "
+                          f"sending its state again (the states or commands were lost, or "
+                          "the runtime stopped answering)")
             return True
 
         def finished():
@@ -555,7 +569,7 @@ class Session:
             sim = self._sim_status
             if sim is not None and sim.epoch == trace.epoch and sim.paused:
                 return True
-            return states_stopped(st)
+            return stalled(sim) or states_stopped(st)
 
         while not finished():
             if time.monotonic() > deadline:
@@ -583,8 +597,7 @@ class Session:
         self._judge_link(trace)
 
     def _judge_link(self, trace):
-        """trace.link from the counters the simulator and the runtime reported, and
-        trace.lost when the simulator paused on a tick that got no command."""
+        """trace.link from the counters the simulator and the runtime reported."""
         sim = trace.sim_final or next((st for st in reversed(trace.sim_paused)), None)
         rt = trace.final_status
         if sim is None or rt is None:
@@ -594,14 +607,6 @@ class Session:
                       "commands_resent": resent[1] - self._link_base[1],
                       "round_trip": sim.round_trip}
         self._link_base = resent
-        stalled = [st for st in trace.sim_paused if st.stalled_tick >= 0]
-        if stalled and trace.lost is None:
-            t = stalled[0].stalled_tick
-            trace.lost = (f"lock-step stalled: the simulator got no command for tick {t} "
-                          "within its limit (SIM_PLANT_STALL_S), after "
-                          f"{trace.link['states_resent']} states of the episode were sent "
-                          "again (the states or commands were lost, or the runtime stopped "
-                          "answering)")
 
     def _reset_refused(self, seq):
         """Raises SessionError naming the simulator's reason if it refused the reset of
@@ -693,6 +698,8 @@ class Session:
                     proc.kill()
                     proc.wait()
             out.close()
+        if self.relay is not None:
+            self.relay_final = self.relay_counts()   # its report at exit, before cleanup
         self._tmp.cleanup()
 
     def __enter__(self):

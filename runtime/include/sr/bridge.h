@@ -66,6 +66,15 @@ typedef struct {
         chain_report[SR_BRIDGE_CHANNEL_MAX];
 } sr_bridge_channels_t;
 
+/* A command as it went out (encoded), and the state (epoch, tick) it answered. */
+typedef struct {
+    bool valid;
+    int32_t epoch;
+    int64_t tick;
+    size_t len;
+    uint8_t bytes[SR_BRIDGE_CMD_MAX];
+} sr_bridge_answer_t;
+
 /* What the next plan request says (plan_request_t). */
 typedef struct {
     int32_t epoch;                 /* -1: none made yet */
@@ -124,14 +133,10 @@ typedef struct {
     int64_t clock_utime;           /* ... and its utime */
     bool last_state_taken;         /* last_state was taken (not of another epoch) */
 
-    /* The latest answer, encoded: the command of the state (answer_epoch, answer_tick). A
-     * lock-stepped plant whose command was lost sends that state again; it gets this
-     * command again (n_cmd_resent), not a second step of the chain (docs/protocol.md). */
-    bool have_answer;
-    int32_t answer_epoch;
-    int64_t answer_tick;
-    size_t answer_len;
-    uint8_t answer[SR_BRIDGE_CMD_MAX];
+    /* The latest answer to a state taken: a lock-stepped plant whose command was lost
+     * sends that state again; it gets this command again (n_cmd_resent), not a second step
+     * of the chain (docs/protocol.md). */
+    sr_bridge_answer_t answer;
     int64_t n_cmd_resent;
 
     int64_t wall_last_state_us, wall_last_status_us, wall_last_stop_us;

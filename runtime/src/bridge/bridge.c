@@ -216,12 +216,13 @@ static void publish(sr_bridge_t *b, const char *channel, int len)
  * unsolicited stop) is kept, to be sent again if the plant resends that state. */
 static void publish_answer(sr_bridge_t *b, int64_t tick, int32_t epoch, int len)
 {
-    if (tick != SRMSG_CMD_T_TICK_NONE && len > 0 && (size_t)len <= sizeof b->answer) {
-        memcpy(b->answer, b->tx, (size_t)len);
-        b->answer_len = (size_t)len;
-        b->answer_tick = tick;
-        b->answer_epoch = epoch;
-        b->have_answer = true;
+    sr_bridge_answer_t *a = &b->answer;
+    if (tick != SRMSG_CMD_T_TICK_NONE && len > 0 && (size_t)len <= sizeof a->bytes) {
+        memcpy(a->bytes, b->tx, (size_t)len);
+        a->len = (size_t)len;
+        a->tick = tick;
+        a->epoch = epoch;
+        a->valid = true;
     }
     publish(b, b->ch.cmd, len);
 }
@@ -499,10 +500,7 @@ sr_status sr_bridge_init_domain(sr_bridge_t *b, int32_t domain, const char *suff
     b->clock_epoch = -1;
     b->clock_utime = 0;
     b->last_state_taken = false;
-    b->have_answer = false;
-    b->answer_epoch = -1;
-    b->answer_tick = -1;
-    b->answer_len = 0;
+    b->answer = (sr_bridge_answer_t){.valid = false, .epoch = -1, .tick = -1, .len = 0};
     b->n_cmd_resent = 0;
     b->wall_last_state_us = wall_us;
     b->wall_last_stop_us = wall_us;
@@ -628,7 +626,7 @@ static sr_status screen_state(sr_bridge_t *b, int32_t epoch, int64_t utime)
 /* The plant sent the state of (epoch, tick) again: the answer was lost on its way. */
 static bool resent_state(const sr_bridge_t *b, int32_t epoch, int64_t tick)
 {
-    return b->have_answer && epoch == b->answer_epoch && tick == b->answer_tick;
+    return b->answer.valid && epoch == b->answer.epoch && tick == b->answer.tick;
 }
 
 /* The kept answer again. The state is fresh input (the plant is there and waits), so it
@@ -636,8 +634,7 @@ static bool resent_state(const sr_bridge_t *b, int32_t epoch, int64_t tick)
 static void answer_again(sr_bridge_t *b, int32_t epoch, int64_t wall_us)
 {
     b->n_cmd_resent++;
-    if (b->answer_len > sizeof b->tx || b->publish(b->publish_ctx, b->ch.cmd, b->answer,
-                                                   b->answer_len) != 0)
+    if (b->publish(b->publish_ctx, b->ch.cmd, b->answer.bytes, b->answer.len) != 0)
         b->n_publish_failed++;
     if (epoch == b->chain_epoch) {
         b->wall_last_state_us = wall_us;
@@ -785,7 +782,11 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
     b->last_state_taken = sc == SR_OK;
     rx_last_state = rx_state;
     if (sc == SR_DONE) {
-        answer_state(b, &m, wall_us); /* zero: the running chain is of another epoch */
+        /* Zero: the running chain is of another epoch. Its answer is not kept: the kept one
+         * is for the running chain's resends. */
+        const sr_bridge_answer_t kept = b->answer;
+        answer_state(b, &m, wall_us);
+        b->answer = kept;
         return SR_OK;
     }
     take_state(b, m.epoch, m.utime, m.tick, wall_us);
@@ -831,9 +832,14 @@ static sr_status handle_arm_state(sr_bridge_t *b, const void *buf, size_t len, i
     const sr_status sc = screen_state(b, m.epoch, m.utime);
     if (SR_FAILED(sc))
         return dropped(b, sc, "bridge: arm state dropped (utime older than its epoch's last)");
-    if (sc == SR_OK)
+    if (sc == SR_OK) {
         take_state(b, m.epoch, m.utime, m.tick, wall_us);
-    answer_arm_state(b, &m, wall_us);
+        answer_arm_state(b, &m, wall_us);
+    } else {
+        const sr_bridge_answer_t kept = b->answer; /* as for soccer: not kept */
+        answer_arm_state(b, &m, wall_us);
+        b->answer = kept;
+    }
     return SR_OK;
 }
 
