@@ -236,7 +236,7 @@ int sim_soccer_init_reason(const sim_soccer_params *p, const sim_soccer_init *in
         problem = "ball_rolling_friction outside [0, 0.1] m";
         reason = SIM_RESET_BAD_PROFILE;
     } else {
-        /* The ball must not overlap the chassis, back plate or posts (1 mm of tolerance,
+        /* The ball must not overlap the chassis, wheels, back plate or posts (1 mm of tolerance,
            so a ball put exactly at the dribbler offset passes), nor the roller unless it is
            in the pocket, where the roller overlaps it by design. */
         double dx = in->ball_x - in->robot_x, dy = in->ball_y - in->robot_y;
@@ -258,9 +258,13 @@ int sim_soccer_init_reason(const sim_soccer_params *p, const sim_soccer_init *in
         double roller_gap = sqrt((fx - roller[0]) * (fx - roller[0]) + ry * ry +
                                  (r - roller[1]) * (r - roller[1]));
         int clear_roller = roller_gap >= r + p->roller_radius;
+        /* the wheels: spheres at (0, +-track/2, wheel_radius), wider than the chassis */
+        double wy = fabs(fy) - 0.5 * p->drive.track, wz = r - p->wheel_radius;
+        int clear_wheels = sqrt(fx * fx + wy * wy + wz * wz) >= r + p->wheel_radius - tol;
         int in_pocket = sim_soccer_pocket_contains(p, in->robot_x, in->robot_y, in->robot_phi,
                                                    in->ball_x, in->ball_y);
-        if (!clear_chassis || !clear_plate || !clear_posts || !(clear_roller || in_pocket))
+        if (!clear_chassis || !clear_wheels || !clear_plate || !clear_posts
+            || !(clear_roller || in_pocket))
         {
             problem = "ball overlaps the robot";
             reason = SIM_RESET_OVERLAP;

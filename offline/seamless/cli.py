@@ -56,7 +56,9 @@ def _cmd_episode(args):
         print(json.dumps(result, indent=2))
     else:
         for a in result["actions"]:
-            print(f"{a['name']:<14} {a['executed_duration']:7.2f} s  {a['status']}")
+            text = a.get("status_text") or ""
+            why = "" if a["status"] == "SR_OK" else ": " + text.partition(": ")[2]
+            print(f"{a['name']:<14} {a['executed_duration']:7.2f} s  {a['status']}{why}")
         print(f"{'total':<14} {result['total_executed_duration']:7.2f} s  "
               f"{'success' if result['success'] else 'FAILED'}")
     return 0 if result["success"] else 1

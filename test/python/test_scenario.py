@@ -168,7 +168,9 @@ def test_rolling_friction_the_simulator_refuses(value, ok):
     ((0.34, 1.0), None),                # held: in the pocket
     ((0.35, 1.0), None),
     ((0.5, 1.0), None),                 # clear ahead
-    ((0.0, 1.31), None),                # clear beside (0.18 + 0.11 + tolerance)
+    ((0.0, 1.31), "wheel"),             # clear of the chassis, not of the wheel (y 0.165)
+    ((0.2, 1.31), None),                # beside the chassis, ahead of the wheel
+    ((0.0, 1.36), None),                # clear beside the wheel (0.165 + 0.19 + tolerance)
 ])
 def test_ball_overlapping_the_robot(ball, part):
     obj = mutate("ball.x", ball[0])
@@ -187,8 +189,11 @@ def test_overlap_follows_the_heading():
     obj = mutate("robot.phi", math.pi / 2)          # facing +y: the pocket is at y + 0.34
     obj["ball"] = {"x": 0.0, "y": 1.34}
     scenario.parse(obj, "s.json")
-    obj["ball"] = {"x": 0.3, "y": 1.0}              # beside the chassis now (0.18 + 0.11)
+    obj["ball"] = {"x": 0.36, "y": 1.0}             # beside the wheel now
     scenario.parse(obj, "s.json")
+    obj["ball"] = {"x": 0.3, "y": 1.0}              # beside the chassis, on the wheel
+    with pytest.raises(scenario.ScenarioError, match="its wheel"):
+        scenario.parse(obj, "s.json")
     obj["ball"] = {"x": 0.25, "y": 1.0}
     with pytest.raises(scenario.ScenarioError, match="its chassis"):
         scenario.parse(obj, "s.json")

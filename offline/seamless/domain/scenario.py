@@ -48,6 +48,8 @@ HELD_BACK_TOL = 0.02               # held_back_tol: the pocket [m]
 HELD_FRONT_TOL = 0.03              # held_front_tol [m]
 HELD_SIDE_TOL = 0.04               # held_side_tol [m]
 OVERLAP_TOL = 0.001                # sim_soccer_validate_init's tol [m]
+TRACK = 0.33                       # drive.track: the wheels' centres at +-track/2 [m]
+WHEEL_RADIUS = 0.0825              # wheel_radius: spheres, wider than the chassis [m]
 
 
 class ScenarioError(ValueError):
@@ -198,7 +200,7 @@ def _rect_distance(x, y, x0, x1, half_w):
 
 
 def ball_overlap(robot, ball):
-    """The part of the robot the ball overlaps ("chassis", "back plate", "guide posts",
+    """The part of the robot the ball overlaps ("chassis", "wheel", "back plate", "guide posts",
     "roller"), or None: sim_soccer_validate_init's check (sim/soccer_world.c), the same
     geometry. A ball in the dribbler's pocket may overlap the roller (by design)."""
     dx, dy = ball.x - robot.x, ball.y - robot.y
@@ -216,6 +218,9 @@ def ball_overlap(robot, ball):
     if _rect_distance(fx, fy, -0.5 * CHASSIS_LENGTH, 0.5 * CHASSIS_LENGTH,
                       0.5 * CHASSIS_WIDTH) < r - tol:
         return "chassis"
+    wy, wz = abs(fy) - 0.5 * TRACK, r - WHEEL_RADIUS
+    if math.sqrt(fx * fx + wy * wy + wz * wz) < r + WHEEL_RADIUS - tol:
+        return "wheel"
     if _rect_distance(fx, fy, plate_face - 0.01, plate_face, guide[1]) < r - tol:
         return "back plate"
     if math.hypot(fx - guide[0], abs(fy) - guide[1]) < r + GUIDE_RADIUS - tol:

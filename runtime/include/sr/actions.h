@@ -64,7 +64,8 @@ typedef struct {
 /* The phase of a controller, re-chosen each step (docs/runtime.md). */
 typedef enum {
     SR_ACTIONS_PHASE_PLAN = 0,    /* fastest forward path to the pre-pose behind the goal */
-    SR_ACTIONS_PHASE_FINAL        /* straight final approach along phig (into the ball) */
+    SR_ACTIONS_PHASE_FINAL,       /* straight final approach along phig (into the ball) */
+    SR_ACTIONS_PHASE_BACKOFF      /* approachBall from beside the ball: straight away first */
 } sr_actions_phase;
 
 /* A running controller. Fields are read-only for the application. */
@@ -82,6 +83,8 @@ typedef struct {
     double path_s;            /* and how far along it the robot is [m] */
     int32_t lost_steps;       /* dribbleBall: consecutive steps without the ball */
     int32_t seat_steps;       /* dribbleBall: consecutive steps with the ball seated */
+    double backoff_dir;       /* BACKOFF: +1 forwards, -1 in reverse */
+    bool checked;             /* approachBall: the first step's checks of the ball are done */
 } sr_actions_t;
 
 /* Any action type above (a chain may hold it: sr_chain_validate). */
@@ -132,7 +135,8 @@ sr_status sr_actions_path_time(const sr_config_t *cfg, int32_t type,
 
 /* One control period. SR_DONE: the post-condition holds in *s and *cmd is untouched;
  * SR_OK: *cmd is the command; SR_E_BALL_LOST (dribbleBall): the ball left the dribbler
- * for cfg->dribble.lost_time, *cmd is zero. */
+ * for cfg->dribble.lost_time, *cmd is zero; SR_E_BALL_TOO_CLOSE (approachBall, first step):
+ * the ball starts in the dribbler off phig or vtrag, *cmd is zero. */
 sr_status sr_actions_step(sr_actions_t *a, const sr_actions_state_t *s, sr_actions_cmd_t *cmd);
 
 /* The post-condition alone (see docs/runtime.md for the tolerances). */

@@ -116,6 +116,10 @@ extern "C" {
 #define SR_APPROACH_MARGIN 0.05     /* least gap between body and ball on a planned path [m] */
 #define SR_APPROACH_SETTLE 0.30   /* the last metres into the ball brake at the settle rate [m] */
 #define SR_APPROACH_SETTLE_DECEL 0.5 /* ... this gently, so the pocket is not braking hard [m/s^2] */
+/* A ball starting this close to the body: drive straight away from it first (issue 13). */
+#define SR_APPROACH_BACKOFF_GAP 0.10  /* start gap below which approachBall backs off [m] */
+#define SR_APPROACH_BACKOFF_CLEAR 0.25 /* ... until the gap is this wide, then stops [m] */
+#define SR_APPROACH_BACKOFF_V 0.5     /* ... at this speed, forwards or in reverse [m/s] */
 
 _Static_assert(SR_PATH_N_RADII >= 1 && SR_PATH_N_RADII <= 8, "radii tried per tick");
 _Static_assert(SR_PATH_MAX_SAMPLES >= 16, "collision samples per path");

@@ -7,6 +7,8 @@
  *   FINAL  the reference point is in the corridor behind the goal, nearly aligned: track
  *          the straight line into the goal pose (control.c; into the ball for
  *          approachBall).
+ *   BACKOFF approachBall starting with the ball touching or beside the body: straight away
+ *          from it first (a ball already in the dribbler: SR_E_BALL_TOO_CLOSE at once).
  * goToPose's reference point is the centre; approachBall's and dribbleBall's the dribbler
  * point. dribbleBall plans with the dribbling limits. The ball is taken to be at (xg, yg),
  * as approachBall's parameters say. */
@@ -119,6 +121,8 @@ sr_status sr_actions_start(sr_actions_t *a, const sr_config_t *cfg, int32_t type
         a->path_start[i] = a->path_len[i] = a->path_kappa[i] = 0.0;
     a->lost_steps = 0;
     a->seat_steps = 0;
+    a->backoff_dir = 0.0;
+    a->checked = false;
     return SR_OK;
 }
 
@@ -206,6 +210,38 @@ static void plan_limits(const sr_config_t *cfg, int32_t type, sr_actions_limits_
     }
 }
 
+/* BACKOFF: straight along the heading (forwards or in reverse, away from the ball at
+ * (xg, yg)) until the gap is SR_APPROACH_BACKOFF_CLEAR, then to a stop. True once stopped
+ * there: the normal approach takes over. */
+static bool backoff_step(sr_actions_t *a, const sr_actions_state_t *s,
+                         const sr_actions_limits_t *lim, sr_actions_cmd_t *cmd)
+{
+    const sr_config_t *cfg = a->cfg;
+    const double dt = cfg->dt;
+    const bool clear = sr_actions_ball_gap(robot_pose(s), a->goal[0], a->goal[1])
+                       >= SR_APPROACH_BACKOFF_CLEAR;
+    if (clear && a->last.v == 0.0 && a->last.omega == 0.0)
+        return true;
+    const double v_ref = clear ? 0.0 : a->backoff_dir * SR_APPROACH_BACKOFF_V;
+    const double v0 = a->last.v, w0 = a->last.omega;
+    /* sr_actions_output keeps v >= 0; the same rate limits, signed. */
+    const bool faster = fabs(v_ref) > fabs(v0) && v_ref * v0 >= 0.0;
+    const double dv_max = (faster ? lim->accel : lim->decel) * dt;
+    double dv = fmin(fmax(v_ref - v0, -dv_max), dv_max);
+    double dw = fmin(fmax(-w0, -lim->alpha * dt), lim->alpha * dt);
+    const double dwheel = fabs(dv) + 0.5 * lim->track * fabs(dw);
+    if (dwheel > lim->wheel_accel * dt) {
+        const double f = lim->wheel_accel * dt / dwheel;
+        dv *= f;
+        dw *= f;
+    }
+    /* Land on zero exactly, so the stop is seen. */
+    cmd->v = fabs(v0 + dv) < 1e-9 ? 0.0 : v0 + dv;
+    cmd->omega = fabs(w0 + dw) < 1e-9 ? 0.0 : w0 + dw;
+    a->last = *cmd;
+    return false;
+}
+
 /* One step of any of the three controllers (the dribbleBall ball check is the caller's;
  * `seating`: dribbleBall with the ball not yet seated). */
 static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating,
@@ -236,6 +272,11 @@ static void plan_step(sr_actions_t *a, const sr_actions_state_t *s, bool seating
         lim.seat_omega_ref = cfg->dribble.seat_k * atan2(-sn * bx + c * by, c * bx + sn * by);
     }
 
+    if (a->phase == SR_ACTIONS_PHASE_BACKOFF) {
+        if (!backoff_step(a, s, &lim, cmd))
+            return;
+        a->phase = SR_ACTIONS_PHASE_PLAN;
+    }
     /* Already at the goal point: only the heading (and speed) is left, turn there. */
     const double ex = p.x + off * cos(p.phi) - g[0], ey = p.y + off * sin(p.phi) - g[1];
     if (ex * ex + ey * ey <= cfg->tol.pos * cfg->tol.pos)
@@ -403,6 +444,28 @@ sr_status sr_actions_step(sr_actions_t *a, const sr_actions_state_t *s, sr_actio
     if (sr_actions_post(a, s))
         return SR_DONE;
     const sr_config_t *cfg = a->cfg;
+    if (a->type == SR_ACTIONS_APPROACH_BALL && !a->checked) {
+        a->checked = true;
+        const sr_actions_pose_t p = robot_pose(s);
+        const double dx = p.x + SR_DRIBBLER_OFFSET * cos(p.phi) - a->goal[0];
+        const double dy = p.y + SR_DRIBBLER_OFFSET * sin(p.phi) - a->goal[1];
+        if (dx * dx + dy * dy <= cfg->tol.capture_radius * cfg->tol.capture_radius) {
+            /* Already in the dribbler, off phig or vtrag: backing off drags the ball along
+             * (the roller) and turning pushes it off (xg, yg); fail now, not in 30 s. */
+            cmd->v = 0.0;
+            cmd->omega = 0.0;
+            a->last = *cmd;
+            return SR_E_BALL_TOO_CLOSE;
+        }
+        /* Touching or beside the body: every path around the ball pushes it off (xg, yg)
+         * and the approach times out (issue 13), so first drive straight away from it. */
+        if (sr_actions_ball_gap(p, a->goal[0], a->goal[1]) < SR_APPROACH_BACKOFF_GAP) {
+            const double ahead =
+                cos(p.phi) * (a->goal[0] - p.x) + sin(p.phi) * (a->goal[1] - p.y);
+            a->phase = SR_ACTIONS_PHASE_BACKOFF;
+            a->backoff_dir = ahead > 0.0 ? -1.0 : 1.0;
+        }
+    }
     switch (a->type) {
     case SR_ACTIONS_GOTO_POSE:
     case SR_ACTIONS_APPROACH_BALL:
