@@ -10,9 +10,9 @@ relay publishes, and the same for the commands the other way.
     python -m seamless.run.relay --link IN OUT [--link IN OUT ...] --loss P --delay S
                                  --seed N --report FILE
 
-It runs until SIGTERM or SIGINT (or its parent's death) and keeps `report` up to date (JSON,
-rewritten at most every 0.2 s and at exit): per link, messages received, dropped and
-forwarded. It must run inside the private network namespace of its session.
+It runs until SIGTERM or SIGINT (or its parent's death) and then writes `report` (JSON): per
+link, messages received, dropped, forwarded and still queued. Nothing is written while it
+relays: a write that waits for the disk would hold every message in flight. It must run inside the private network namespace of its session.
 """
 import argparse
 import collections
@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import lcm
 
-REPORT_PERIOD = 0.2   # [s]
+REPORT_PERIOD = 0.2   # [s] the longest wait for a message (signals are seen this often)
 
 
 @dataclass(frozen=True)
@@ -124,13 +124,11 @@ def main(argv=None):
     directions = [_Direction(i, o, a.loss, a.delay, random.Random(f"{a.seed}/{k}"))
                   for k, (i, o) in enumerate(a.link)]
     fds = {d.lc_in.fileno(): d for d in directions}
-    _write_report(a.report, directions)
-    next_report = time.monotonic() + REPORT_PERIOD
     print("relay: ready", file=sys.stderr, flush=True)
     while not stop:
         now = time.monotonic()
         dues = [t for t in (d.next_due() for d in directions) if t is not None]
-        timeout = max(0.0, min([next_report - now] + [t - now for t in dues]))
+        timeout = max(0.0, min([REPORT_PERIOD] + [t - now for t in dues]))
         try:
             ready, _, _ = select.select(list(fds), [], [], timeout)
         except InterruptedError:
@@ -140,9 +138,6 @@ def main(argv=None):
         now = time.monotonic()
         for d in directions:
             d.deliver_due(now)
-        if now >= next_report:
-            _write_report(a.report, directions)
-            next_report = now + REPORT_PERIOD
     _write_report(a.report, directions)
     return 0
 

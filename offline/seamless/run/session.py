@@ -275,27 +275,30 @@ class Session:
         self._wait(lambda: b"relay: ready" in log.read_bytes(), timeout=20.0,
                    what="the relay to come up")
 
-    def relay_counts(self):
-        """The relay's counters (relay.py's report), None without a relay."""
+    def _relay_counts(self):
+        """The relay's counters, from the report it writes as it stops (relay.py)."""
         import json
-        if self.relay is None:
-            return None
         try:
             return json.loads(self.relay_report.read_text())
         except (OSError, ValueError):
             return None
 
     def _late(self):
-        """Whether a process this session spawned is waiting for a CPU (state R in /proc):
-        on a loaded machine one can wait half a second, and then the episode is late, not
-        lost."""
+        """Whether a thread of a process this session spawned is waiting for a CPU (state R
+        in /proc; LCM receives in a thread of its own): on a loaded machine one can wait
+        half a second, and then the episode is late, not lost."""
         for proc, _ in self._procs.values():
             try:
-                stat = Path(f"/proc/{proc.pid}/stat").read_text()
+                tasks = list(Path(f"/proc/{proc.pid}/task").iterdir())
             except OSError:
                 continue
-            if stat[stat.rindex(")") + 2:].startswith("R"):
-                return True
+            for task in tasks:
+                try:
+                    stat = (task / "stat").read_text()
+                except OSError:
+                    continue
+                if stat[stat.rindex(")") + 2:].startswith("R"):
+                    return True
         return False
 
     def _check_alive(self):
@@ -698,8 +701,8 @@ class Session:
                     proc.kill()
                     proc.wait()
             out.close()
-        if self.relay is not None:
-            self.relay_final = self.relay_counts()   # its report at exit, before cleanup
+        # The relay's counters, written as it stopped (None without a relay).
+        self.relay_final = self._relay_counts() if self.relay is not None else None
         self._tmp.cleanup()
 
     def __enter__(self):
