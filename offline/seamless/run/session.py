@@ -19,7 +19,6 @@ import lcm
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME, SR_SIM, SR_SIM_ARM, require_binaries
 from seamless.run import netns
-from seamless.run.relay import Link
 
 CONTROL_PERIOD = 0.010    # [s], docs/protocol.md
 
@@ -71,10 +70,10 @@ RESET_REASONS = {
 }
 
 FINAL_STATUS_TIMEOUT = 1.0  # [s] to wait for the simulator's paused status of an episode
+FINAL_STATUS_RETRY = 0.1    # [s] between pauses asking for it
 # [s] the runtime may report its states stale before an episode ends as lost (the
 # simulator's own limit for a tick without a command is sim/plant_loop.h SIM_PLANT_STALL_S)
 STALE_LIMIT = 0.5
-FINAL_STATUS_RETRY = 0.1    # [s] between pauses asking for it
 
 
 def reset_reason(sr, code):
@@ -113,7 +112,7 @@ class EpisodeTrace:
     first_cmd_wall: float = None
     sim_paused: list = field(default_factory=list)   # the paused sim_status_t of the epoch
     # Why the episode could not go on, naming what was lost (None: it could): the simulator
-    # paused on a tick that got no command, or the runtime's states stopped.
+    # reported a tick that got no command, or the runtime's states stopped.
     lost: str = None
     # What the link cost in this episode: states the simulator sent again, commands the
     # runtime sent again, the simulator's smoothed round trip [s].
@@ -540,6 +539,7 @@ class Session:
                 min(n, st.action_index + 1)
 
         stale_since = [None]
+        sim_silent = [False]   # the states stopped: no status will come either
 
         def states_stopped(st):
             """The runtime has reported this chain's states stale for STALE_LIMIT."""
@@ -552,6 +552,7 @@ class Session:
                 return False
             trace.lost = (f"the states stopped: the runtime has had none for {STALE_LIMIT:g} s "
                           f"after tick {st.last_tick} (STATE_STALE)")
+            sim_silent[0] = True
             return True
 
         def stalled(sim):
@@ -595,7 +596,7 @@ class Session:
         if self.lc_state is not None:
             self._catch_up_states(trace)
         trace.final_status = self._rt_status
-        if trace.lost is None:   # else the simulator is silent: no status will come
+        if not sim_silent[0]:
             self._await_final_status(trace)
         self._judge_link(trace)
 

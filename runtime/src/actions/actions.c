@@ -458,7 +458,7 @@ sr_status sr_actions_step(sr_actions_t *a, const sr_actions_state_t *s, sr_actio
             return SR_E_BALL_TOO_CLOSE;
         }
         /* Touching or beside the body: every path around the ball pushes it off (xg, yg)
-         * and the approach times out (issue 13), so first drive straight away from it. */
+         * and the approach times out, so first drive straight away from it. */
         if (sr_actions_ball_gap(p, a->goal[0], a->goal[1]) < SR_APPROACH_BACKOFF_GAP) {
             const double ahead =
                 cos(p.phi) * (a->goal[0] - p.x) + sin(p.phi) * (a->goal[1] - p.y);
