@@ -2,6 +2,7 @@
 import argparse
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -473,10 +474,17 @@ def _parser():
 def main(argv=None):
     args = _parser().parse_args(argv)
     try:
-        return args.func(args)
+        rc = args.func(args)
+        sys.stdout.flush()   # a closed pipe is seen here, not as the interpreter exits
+        return rc
     except ScenarioError as exc:
         print(f"seamless: {exc}", file=sys.stderr)
         return 2
     except RuntimeError as exc:
         print(f"seamless: {exc}", file=sys.stderr)
+        return 1
+    except BrokenPipeError:
+        # The reader went away (`seamless ... | head`): nothing more to say to it, and no
+        # traceback as the interpreter flushes stdout at exit.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 1

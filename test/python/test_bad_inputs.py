@@ -249,3 +249,16 @@ def test_planner_module_exit_codes_are_seamless_plans(tmp_path):
         r = _planner(*usage)
         assert r.returncode == 2 and "usage:" in r.stderr, (usage, r.stderr)
         _no_traceback(r)
+
+
+def test_a_reader_that_goes_away_gets_no_traceback():
+    """`seamless episode ... | head`: the pipe closes before the JSON is written."""
+    import subprocess
+    from conftest import SEAMLESS, ROOT
+    p = subprocess.Popen([str(SEAMLESS), "episode", str(ROOT / "scenarios" / "soccer" /
+                                                        "straight_run.json"), "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT)
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=120) == 1
+    assert "Traceback" not in err and "BrokenPipeError" not in err, err
