@@ -1486,6 +1486,14 @@ static void test_resent_state_answered_again(void **state)
     /* The status reports the count. */
     sr_bridge_poll(&bridge, 5000000);
     assert_int_equal(sink.status.n_cmd_resent, 5);
+    /* Another chain loads: a late resend of the old episode gets no command of the old
+     * chain (it is a state like any other: zero, the new chain waits for its epoch). */
+    const int n = encode_chain(2, 5);
+    assert_int_equal(sr_bridge_handle(&bridge, "SR_CHAIN_t1", buf, (size_t)n, 5000100), SR_OK);
+    m = a_state(2, 3);
+    assert_int_equal(handle_state_msg(&m, 5000200), SR_OK);
+    assert_int_equal(bridge.n_cmd_resent, 5);
+    assert_true(sink.cmd.epoch == 3 && sink.cmd.v == 0.0 && sink.cmd.omega == 0.0);
     /* Every command fits the kept answer. */
     const srmsg_cmd_t c = {0};
     const srmsg_arm_cmd_t a = {0};

@@ -677,6 +677,7 @@ static void refuse(sr_bridge_t *b, sr_status st, int64_t wall_us)
     exec_abort(b);
     b->chain_seq = -1;
     b->chain_epoch = -1;
+    b->answer.valid = false; /* a resend must not get a command of the chain that stopped */
     sr_log_write(&b->log, SR_LOG_WARN, sr_status_str(st));
     announce_state(b, SRMSG_RUNTIME_STATUS_T_STATE_IDLE, wall_us);
 }
@@ -687,6 +688,7 @@ static void ready(sr_bridge_t *b, int32_t seq, int32_t epoch, int64_t wall_us)
     b->chain_seq = seq;
     b->chain_epoch = epoch;
     b->last_status = SR_OK;
+    b->answer.valid = false; /* nor one of the chain this one replaces */
     announce_state(b, SRMSG_RUNTIME_STATUS_T_STATE_READY, wall_us);
 }
 
