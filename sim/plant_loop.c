@@ -75,7 +75,7 @@ struct sim_plant {
     double round_trip;       /* smoothed state-to-command time [s], 0: no sample yet */
     double resend_after;     /* the resend period: 2 round trips, doubled at each resend
                                 until the next clean sample (Karn), within the bounds */
-    int64_t stalled_tick;    /* the tick that got no answer in this epoch, -1: none */
+    int64_t stalled_tick;    /* the current tick while reported stalled, -1: none */
     int64_t report_tick; /* the tick the status reports (an OP_PAUSE's); -1: the latest */
 };
 
@@ -230,7 +230,8 @@ static void run_realtime_ticks(sim_plant *p)
 }
 
 /* Lock-step: the state of a tick whose command is late goes out again; a tick with no
- * answer for SIM_PLANT_STALL_S pauses the plant, and its status names the tick. */
+ * answer for SIM_PLANT_STALL_S is reported at once (stalled_tick), checked as each resend
+ * falls due. */
 static void resend_due(sim_plant *p)
 {
     if (!awaits_command(p))
