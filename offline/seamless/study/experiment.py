@@ -77,7 +77,15 @@ RUN_DEADLINE = 3600.0            # [s] wall, for a whole experiment
 def draw(seed, index, profile_name="clean", profile=None):
     """Scenario `index` of the experiment with `seed` (independent of every other one, and
     the same world for every profile). profile: a Profile instead of PROFILES[name]."""
-    rng = np.random.default_rng([seed, index])
+    return draw_from(np.random.default_rng([seed, index]),
+                     f"experiment-{profile_name}-{seed}-{index:03d}",
+                     PROFILES[profile_name] if profile is None else profile)
+
+
+def draw_from(rng, name, profile):
+    """The experiment's geometry drawn from `rng`: the robot at rest in the area, the ball
+    APPROACH_DIST from its dribbler point, the goal DRIBBLE_DIST from the ball, both clear
+    of the robot."""
     rx, ry = soccer.random_point(rng, AREA)
     phi = rng.uniform(-math.pi, math.pi)
     d = soccer.dribbler_point(rx, ry, phi)
@@ -86,10 +94,10 @@ def draw(seed, index, profile_name="clean", profile=None):
     gx, gy = soccer.random_point(rng, AREA, near=(bx, by), dist=DRIBBLE_DIST,
                                 clear=[((rx, ry), CLEAR_OF_ROBOT)])
     gphi = rng.uniform(-math.pi, math.pi)
-    return Scenario(name=f"experiment-{profile_name}-{seed}-{index:03d}", domain="soccer",
+    return Scenario(name=name, domain="soccer",
                     seed=int(rng.integers(0, 2**31)), robot=Pose(rx, ry, phi, 0.0),
                     ball=Pose(bx, by), goal=Pose(gx, gy, gphi), max_time=EPISODE_MAX_TIME,
-                    profile=PROFILES[profile_name] if profile is None else profile)
+                    profile=profile)
 
 
 def write_scenarios(seed, n, profile_name, directory, profile=None):

@@ -34,13 +34,10 @@ import numpy as np
 
 from seamless import native
 from seamless.domain import soccer
-from seamless.domain.scenario import Pose, Scenario
-from seamless.learn.babble import AREA, DRIBBLE_DIST
 from seamless.run import episode as episode_mod
 from seamless.run import netns
 from seamless.run.session import Session, SessionError, max_ticks, reset_message
-from seamless.study.experiment import (APPROACH_DIST, CLEAR_OF_ROBOT, EPISODE_MAX_TIME,
-                                       PROFILES)
+from seamless.study.experiment import PROFILES, draw_from
 
 SEED_STREAM = 0x50AC          # the first word of every soak scenario's seed sequence
 DEFAULT_EPISODES = 10_000
@@ -63,19 +60,8 @@ EPISODE_WALL_MIN = 5.0        # [s] the least wall time an episode is given near
 def draw(seed, index):
     """Soak scenario `index` of `seed`: the experiment's geometry (robot, ball and goal in
     the area, the robot at rest, the clean plant) on the soak's own seed stream."""
-    rng = np.random.default_rng([SEED_STREAM, seed, index])
-    rx, ry = soccer.random_point(rng, AREA)
-    phi = rng.uniform(-math.pi, math.pi)
-    d = soccer.dribbler_point(rx, ry, phi)
-    bx, by = soccer.random_point(rng, AREA, near=d, dist=APPROACH_DIST,
-                                clear=[((rx, ry), CLEAR_OF_ROBOT)])
-    gx, gy = soccer.random_point(rng, AREA, near=(bx, by), dist=DRIBBLE_DIST,
-                                clear=[((rx, ry), CLEAR_OF_ROBOT)])
-    gphi = rng.uniform(-math.pi, math.pi)
-    return Scenario(name=f"soak-{seed}-{index:03d}", domain="soccer",
-                    seed=int(rng.integers(0, 2**31)), robot=Pose(rx, ry, phi, 0.0),
-                    ball=Pose(bx, by), goal=Pose(gx, gy, gphi), max_time=EPISODE_MAX_TIME,
-                    profile=PROFILES["clean"])
+    return draw_from(np.random.default_rng([SEED_STREAM, seed, index]),
+                     f"soak-{seed}-{index:03d}", PROFILES["clean"])
 
 
 # ---- measurements -------------------------------------------------------------------------
