@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import lcm
 
-REPORT_PERIOD = 0.2   # [s] the longest wait for a message (signals are seen this often)
+WAIT_MAX = 0.2        # [s] the longest wait for a message (signals are seen this often)
 
 
 @dataclass(frozen=True)
@@ -128,7 +128,7 @@ def main(argv=None):
     while not stop:
         now = time.monotonic()
         dues = [t for t in (d.next_due() for d in directions) if t is not None]
-        timeout = max(0.0, min([REPORT_PERIOD] + [t - now for t in dues]))
+        timeout = max(0.0, min([WAIT_MAX] + [t - now for t in dues]))
         try:
             ready, _, _ = select.select(list(fds), [], [], timeout)
         except InterruptedError:
