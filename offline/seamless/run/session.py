@@ -261,18 +261,24 @@ class Session:
         if self._cpus:
             os.sched_setaffinity(proc.pid, self._cpus)
 
-    def _start_relay(self, link):
+    def _start_module(self, name, module, args, ready, what):
+        """Starts `python -m module args` as process `name` (its output in the log dir) and
+        waits until its output says `ready`."""
         import sys
-        out = open(self.log_dir / "relay.stderr", "wb")
+        log = self.log_dir / f"{name}.stderr"
+        out = open(log, "wb")
+        self._procs[name] = (subprocess.Popen([sys.executable, "-m", module, *args],
+                                              stdout=out, stderr=out), out)
+        self._wait(lambda: ready in log.read_bytes(), timeout=20.0,
+                   what=f"{what} to come up")
+
+    def _start_relay(self, link):
         self.relay_report = self.log_dir / "relay.json"
-        args = [sys.executable, "-m", "seamless.run.relay",
-                "--link", self.state_url, self._rt_state_url,
-                "--link", self.cmd_url, self._sim_cmd_url,
-                *link.args(), "--report", str(self.relay_report)]
-        self._procs["relay"] = (subprocess.Popen(args, stdout=out, stderr=out), out)
-        log = self.log_dir / "relay.stderr"
-        self._wait(lambda: b"relay: ready" in log.read_bytes(), timeout=20.0,
-                   what="the relay to come up")
+        self._start_module("relay", "seamless.run.relay",
+                           ["--link", self.state_url, self._rt_state_url,
+                            "--link", self.cmd_url, self._sim_cmd_url,
+                            *link.args(), "--report", str(self.relay_report)],
+                           b"relay: ready", "the relay")
 
     def _relay_counts(self):
         """The relay's counters, from the report it writes as it stops (relay.py)."""
@@ -462,21 +468,16 @@ class Session:
         """Starts the planner node for a scenario's PlanTask (offline/seamless/plan/node.py),
         the goal pose (x, y, phi) given to its anchoring, chain_t.MODE_* `mode`. It runs
         until the session closes; the runtime must run with --await-plan."""
-        import sys
         if "plan_node" in self._procs:
             proc, out = self._procs.pop("plan_node")
             proc.terminate()
             proc.wait()
             out.close()
-        out = open(self.log_dir / "plan_node.stderr", "wb")
-        args = [sys.executable, "-m", "seamless.plan.node",
-                *plan_node_args(task, goal, mode, self.url, self.suffix)]
-        self._procs["plan_node"] = (subprocess.Popen(args, stdout=out, stderr=out), out)
         # Subscribed before the reset, so that the runtime's first request is heard (a
         # later one would come 0.5 s on and count in the episode's planning latency).
-        log = self.log_dir / "plan_node.stderr"
-        self._wait(lambda: b"plan node: ready" in log.read_bytes(), timeout=20.0,
-                   what="the planner node to come up")
+        self._start_module("plan_node", "seamless.plan.node",
+                           plan_node_args(task, goal, mode, self.url, self.suffix),
+                           b"plan node: ready", "the planner node")
 
     def run_plan(self, reset, max_ticks, log_path=None, wall_timeout=None, seq=None):
         """Run one episode on the planning path: reset, and the runtime (--await-plan) asks
@@ -681,7 +682,6 @@ class Session:
                 raise SessionError(f"timed out after {timeout:g} s waiting for {what}")
 
     def close(self):
-        sr = self.sr
         quit_msg = self.ctrl_type()
         quit_msg.op = self.ctrl_type.OP_QUIT
         try:
