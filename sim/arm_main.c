@@ -20,6 +20,7 @@ int main(int argc, char **argv)
         "               network\n"
         "  --quiet      no log lines on stderr\n",
         sim_arm_plant_create,
+        NULL, /* one arm: no --robot */
     };
     return sim_plant_main(argc, argv, &program);
 }

@@ -164,8 +164,9 @@ static void arm_latch_cmd(void *ctx, int stop)
 
 /* ---- lifecycle --------------------------------------------------------------------------- */
 
-static int arm_init(void *ctx)
+static int arm_init(void *ctx, const sim_plant_config *cfg)
 {
+    (void)cfg;
     arm_plant *p = ctx;
     p->world = sim_arm_create(NULL);
     return p->world ? 0 : -1;

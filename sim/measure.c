@@ -3,8 +3,10 @@
  * the dribbler's limits (straight speed, acceleration, braking, turn rate vs. speed) and the
  * real-time factor in lock-step, with and without the LCM plant round trip.
  *
- *   sim_measure [--lcm URL]     (default memq://, in-process; a udpm URL needs a private
- *                                network namespace, see docs/simulator.md)
+ *   sim_measure [--robot roller|guide] [--lcm URL]
+ *       --robot  the robot measured (default roller; docs/dribbler.md)
+ *       --lcm    default memq://, in-process; a udpm URL needs a private network namespace,
+ *                see docs/simulator.md
  *
  * Each limit is the largest value of a grid for which the trial and every smaller value of
  * the grid kept the ball in the pocket on every tick. */
@@ -26,6 +28,14 @@ static double wall_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The robot measured (--robot). */
+static int robot = SIM_ROBOT_ROLLER;
+
+static void robot_params(sim_soccer_params *p)
+{
+    sim_soccer_params_for(robot, p);
+}
+
 /* ---- trials -------------------------------------------------------------------------------- */
 
 static int held_trial(const sim_soccer_params *p, const sim_soccer_init *in, double v,
@@ -41,7 +51,7 @@ static int held_trial(const sim_soccer_params *p, const sim_soccer_init *in, dou
 static double turn_limit(double v, double accel_limit)
 {
     sim_soccer_params p;
-    sim_soccer_params_default(&p);
+    robot_params(&p);
     p.drive.accel_limit = accel_limit;
     double best = 0.0;
     for (double om = 0.125; om <= 6.0 + 1e-9; om += 0.125) {
@@ -62,7 +72,7 @@ static double brake_limit(double v0)
     double best = 0.0;
     for (double a = 0.25; a <= 8.0 + 1e-9; a += 0.25) {
         sim_soccer_params p;
-        sim_soccer_params_default(&p);
+        robot_params(&p);
         p.drive.accel_limit = a;
         p.wheel_torque_limit = 20.0; /* the motors must not be the limit here */
         sim_soccer_init in;
@@ -82,7 +92,7 @@ static double accel_limit_held(double v1, double *peak_seen)
     *peak_seen = 0.0;
     for (double a = 0.5; a <= 8.0 + 1e-9; a += 0.5) {
         sim_soccer_params p;
-        sim_soccer_params_default(&p);
+        robot_params(&p);
         p.drive.accel_limit = a;
         p.wheel_torque_limit = 20.0;
         sim_soccer_init in;
@@ -99,13 +109,13 @@ static double accel_limit_held(double v1, double *peak_seen)
 static void measure_ball(void)
 {
     sim_soccer_params p;
-    sim_soccer_params_default(&p);
+    robot_params(&p);
     printf("\n[ball] free roll on the carpet (rolling coefficient rho = %.4g m)\n",
            p.ball_rolling_rho);
     printf("  v0 [m/s]  stop time [s]  distance [m]  mean deceleration [m/s^2]\n");
     const double speeds[] = {0.5, 1.0, 2.0, 4.0};
     for (size_t i = 0; i < sizeof speeds / sizeof speeds[0]; i++) {
-        sim_soccer *w = sim_soccer_create(NULL);
+        sim_soccer *w = sim_soccer_create(&p);
         sim_soccer_state s;
         const double stop = sim_trial_roll(w, speeds[i], 0.0, 30.0, &s);
         const double d = s.ball_x - (-7.0);
@@ -117,7 +127,9 @@ static void measure_ball(void)
 
 static void measure_robot(void)
 {
-    sim_soccer *w = sim_soccer_create(NULL);
+    sim_soccer_params params;
+    robot_params(&params);
+    sim_soccer *w = sim_soccer_create(&params);
     const sim_soccer_params *p = sim_soccer_get_params(w);
     sim_soccer_init in;
     memset(&in, 0, sizeof in);
@@ -146,7 +158,7 @@ static void measure_robot(void)
 static void measure_dribbler(void)
 {
     sim_soccer_params p;
-    sim_soccer_params_default(&p);
+    robot_params(&p);
 
     printf("\n[dribbler] straight from rest with the default ramp, 5 s, ball held?\n  ");
     const double speeds[] = {0.3, 0.5, 1.0, 1.5, 2.0};
@@ -181,6 +193,89 @@ static void measure_dribbler(void)
                turn_limit(vs[i], p.drive.accel_limit));
 }
 
+/* How a lost ball goes: a full stop with the default ramp from v0, and a stepped turn. The
+ * robot stops; the ball rolls on until it stops too. */
+static void measure_losing(void)
+{
+    sim_soccer_params p;
+    robot_params(&p);
+    printf("\n[losing] full stop (command v = 0, default ramp %.1f m/s^2) from v0 with the"
+           " ball: when it left the pocket, where it came to rest ahead of the pocket\n",
+           p.drive.accel_limit);
+    printf("  v0 [m/s]  lost at [s]  robot stopped after [m]  ball at rest, ahead of the"
+           " pocket [m]\n");
+    const double v0s[] = {0.3, 0.5, 1.0, 2.0};
+    for (size_t i = 0; i < sizeof v0s / sizeof v0s[0]; i++) {
+        sim_soccer *w = sim_soccer_create(&p);
+        sim_soccer_init in;
+        sim_trial_result r;
+        sim_trial_init_held(-6.0, 0.0, 0.0, v0s[i], &in);
+        sim_trial_drive(w, &in, 0.0, 0.0, 12.0, 0.0, &r);
+        const sim_soccer_state *s = &r.last;
+        char lost[32];
+        if (r.held_throughout)
+            snprintf(lost, sizeof lost, "held");
+        else
+            snprintf(lost, sizeof lost, "%.2f", r.first_lost);
+        printf("  %8.1f  %11s  %23.3f  %.3f\n", v0s[i], lost, s->x + 6.0,
+               s->ball_rel_x - SIM_SOCCER_DRIBBLER_OFFSET);
+        sim_soccer_destroy(w);
+    }
+    printf("\n[losing] stepped turn (command omega at once, default ramp) while driving at v:"
+           " time until the ball left the pocket (6 s or a half turn at most)\n");
+    printf("  v [m/s]  omega 0.5  omega 1.0  omega 2.0 [rad/s]\n");
+    const double vs[] = {0.3, 1.0, 2.0}, oms[] = {0.5, 1.0, 2.0};
+    for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++) {
+        printf("  %7.1f", vs[i]);
+        for (size_t j = 0; j < sizeof oms / sizeof oms[0]; j++) {
+            sim_soccer_init in;
+            sim_trial_result r;
+            sim_trial_init_held(-6.0, -3.0, 0.0, vs[i], &in);
+            if (held_trial(&p, &in, vs[i], oms[j], 6.0, M_PI, &r))
+                printf("  %9s", "held");
+            else
+                printf("  %8.2fs", r.first_lost);
+        }
+        printf("\n");
+    }
+}
+
+/* Taking the ball: the robot drives at constant v into a ball at rest 1 m ahead of the
+ * pocket. Held: the sensor sees it on every tick from 1 s after the first contact to 3 s. */
+static void measure_capture(void)
+{
+    sim_soccer_params p;
+    robot_params(&p);
+    printf("\n[capture] driving at v into a ball at rest, keeping v: held from 1 s after"
+           " the first sight until 3 s later?\n  ");
+    const double vs[] = {0.3, 0.5, 1.0, 1.5, 2.0};
+    for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++) {
+        sim_soccer *w = sim_soccer_create(&p);
+        sim_soccer_init in;
+        memset(&in, 0, sizeof in);
+        in.robot_x = -8.0;
+        in.robot_v = vs[i];
+        in.ball_x = -8.0 + SIM_SOCCER_DRIBBLER_OFFSET + 1.0;
+        sim_soccer_reset(w, &in);
+        sim_soccer_state s;
+        double first = -1.0;
+        int held = 1;
+        for (int t = 0; t < 800; t++) {
+            sim_soccer_step(w, vs[i], 0.0);
+            sim_soccer_get_state(w, &s);
+            if (first < 0.0 && s.ball_held)
+                first = s.time;
+            if (first >= 0.0 && s.time >= first + 1.0 && s.time <= first + 4.0 && !s.ball_held)
+                held = 0;
+            if (first >= 0.0 && s.time > first + 4.0)
+                break;
+        }
+        printf("v=%.1f:%s  ", vs[i], first < 0.0 ? "NEVER" : (held ? "held" : "LOST"));
+        sim_soccer_destroy(w);
+    }
+    printf("\n");
+}
+
 /* ---- real-time factor ------------------------------------------------------------------ */
 
 /* A command schedule with turns and speed changes, so contacts come and go. */
@@ -194,7 +289,9 @@ static void schedule(int64_t tick, double *v, double *omega)
 static void measure_world_rtf(void)
 {
     const int64_t n = 3000; /* 30 s of simulated time */
-    sim_soccer *w = sim_soccer_create(NULL);
+    sim_soccer_params p;
+    robot_params(&p);
+    sim_soccer *w = sim_soccer_create(&p);
     sim_soccer_init in;
     sim_trial_init_held(-8.0, 0.0, 0.0, 0.0, &in);
     sim_soccer_reset(w, &in);
@@ -246,6 +343,7 @@ static void measure_plant_rtf(const char *url)
     cfg.lcm_url = url;
     cfg.suffix = "_MEASURE";
     cfg.quiet = 1;
+    cfg.robot = robot;
     sim_plant *plant = sim_plant_create(&cfg);
     if (!plant) {
         printf("\n[speed] plant over %s: cannot open LCM\n", url);
@@ -262,6 +360,7 @@ static void measure_plant_rtf(const char *url)
     ctrl.seed = 1;
     ctrl.max_ticks = n;
     ctrl.domain = SRMSG_STATE_T_DOMAIN_SOCCER;
+    ctrl.robot = (int8_t)robot;
     ctrl.robot_x = -8.0;
     ctrl.ball_x = -8.0 + SIM_SOCCER_DRIBBLER_OFFSET;
     double t0 = wall_now();
@@ -283,17 +382,27 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--lcm") == 0 && i + 1 < argc) {
             url = argv[++i];
+        } else if (strcmp(argv[i], "--robot") == 0 && i + 1 < argc) {
+            robot = sim_soccer_robot_from_name(argv[++i]);
+            if (!robot) {
+                fprintf(stderr, "sim_measure: unknown robot '%s' (roller, guide)\n", argv[i]);
+                return 2;
+            }
         } else {
-            fprintf(stderr, "usage: sim_measure [--lcm URL]\n");
+            fprintf(stderr, "usage: sim_measure [--robot roller|guide] [--lcm URL]\n");
             return 2;
         }
     }
-    printf("sim_measure: soccer world, ODE dWorldStep at %d Hz, control period %.0f ms\n",
+    printf("sim_measure: soccer world, robot '%s', ODE dWorldStep at %d Hz, control period"
+           " %.0f ms\n",
+           sim_soccer_robot_name(robot),
            (int)lround(SIM_SOCCER_STEPS_PER_PERIOD / SIM_SOCCER_CONTROL_PERIOD),
            SIM_SOCCER_CONTROL_PERIOD * 1e3);
     measure_ball();
     measure_robot();
     measure_dribbler();
+    measure_losing();
+    measure_capture();
     measure_world_rtf();
     measure_plant_rtf(url);
     printf("\n[solver] recoverable ODE messages during all of the above: %lld\n",

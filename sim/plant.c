@@ -17,6 +17,10 @@ _Static_assert(SRMSG_SIM_CTRL_T_OP_RESET == SIM_PLANT_OP_RESET &&
                    SRMSG_SIM_CTRL_T_OP_QUIT == SIM_PLANT_OP_QUIT,
                "sim_ctrl_t's ops are the plant loop's");
 
+_Static_assert(SIM_ROBOT_ROLLER == SRMSG_STATE_T_ROBOT_ROLLER &&
+                   SIM_ROBOT_GUIDE == SRMSG_STATE_T_ROBOT_GUIDE,
+               "the world's robot ids are state_t's ROBOT_*");
+
 typedef struct soccer_cmd {
     double v, omega;
 } soccer_cmd;
@@ -57,6 +61,7 @@ static int soccer_publish_state(void *ctx, lcm_t *lcm, const char *channel, int3
     msg.tick = s.tick;
     msg.epoch = epoch;
     msg.domain = SRMSG_STATE_T_DOMAIN_SOCCER;
+    msg.robot = (int8_t)sim_soccer_get_params(p->world)->robot;
     msg.robot_x = s.x;
     msg.robot_y = s.y;
     msg.robot_phi = s.phi;
@@ -167,6 +172,10 @@ static int soccer_reset(void *ctx, const char **why)
     if (m->domain != SRMSG_STATE_T_DOMAIN_SOCCER) {
         *why = "domain is not DOMAIN_SOCCER";
         reason = SIM_RESET_BAD_DOMAIN;
+    } else if (m->robot != params->robot) {
+        *why = params->robot == SIM_ROBOT_GUIDE ? "robot is not ROBOT_GUIDE, the one simulated"
+                                                : "robot is not ROBOT_ROLLER, the one simulated";
+        reason = SIM_RESET_WRONG_ROBOT;
     } else if (m->max_ticks < 0) {
         *why = "max_ticks < 0";
         reason = SIM_RESET_BAD_MAX_TICKS;
@@ -234,10 +243,13 @@ static void soccer_latch_cmd(void *ctx, int stop)
 
 /* ---- lifecycle --------------------------------------------------------------------------- */
 
-static int soccer_init(void *ctx)
+static int soccer_init(void *ctx, const sim_plant_config *cfg)
 {
     soccer_plant *p = ctx;
-    p->world = sim_soccer_create(NULL);
+    sim_soccer_params params;
+    if (sim_soccer_params_for(cfg->robot ? cfg->robot : SIM_ROBOT_ROLLER, &params) != SIM_OK)
+        return -1;
+    p->world = sim_soccer_create(&params);
     return p->world ? 0 : -1;
 }
 

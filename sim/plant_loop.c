@@ -21,7 +21,8 @@ _Static_assert(SRMSG_SIM_STATUS_T_RESET_OK == SIM_RESET_OK &&
                    SRMSG_SIM_STATUS_T_RESET_BAD_SPEED == SIM_RESET_BAD_SPEED &&
                    SRMSG_SIM_STATUS_T_RESET_OVERLAP == SIM_RESET_OVERLAP &&
                    SRMSG_SIM_STATUS_T_RESET_OUT_OF_STOPS == SIM_RESET_OUT_OF_STOPS &&
-                   SRMSG_SIM_STATUS_T_RESET_WORLD_REFUSED == SIM_RESET_WORLD_REFUSED,
+                   SRMSG_SIM_STATUS_T_RESET_WORLD_REFUSED == SIM_RESET_WORLD_REFUSED &&
+                   SRMSG_SIM_STATUS_T_RESET_WRONG_ROBOT == SIM_RESET_WRONG_ROBOT,
                "sim_status_t's RESET_* are sim_reset.h's");
 
 #define STATUS_PERIOD 1.0      /* [s] wall time between status messages */
@@ -394,7 +395,7 @@ sim_plant *sim_plant_create_domain(const sim_plant_config *cfg, const sim_plant_
         return NULL;
     p->domain = domain;
     p->ctx = calloc(1, domain->ctx_size);
-    if (!p->ctx || domain->init(p->ctx) != 0) {
+    if (!p->ctx || domain->init(p->ctx, cfg) != 0) {
         sim_plant_destroy(p);
         return NULL;
     }

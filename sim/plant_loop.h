@@ -44,6 +44,7 @@ typedef struct sim_plant_config {
     const char *lcm_cmd_url;   /* where commands are subscribed; NULL or equal: likewise */
     const char *suffix;    /* appended to every channel name; NULL: none */
     int quiet;             /* no log lines on stderr */
+    int robot;             /* soccer: the robot simulated (sim_soccer_robot), 0: roller */
     sim_plant_clock_fn clock; /* NULL: CLOCK_MONOTONIC */
     void *clock_ctx;
 } sim_plant_config;
@@ -133,7 +134,7 @@ typedef struct sim_plant_domain {
     size_t ctx_size;
 
     /* Makes the world; 0, or -1 (destroy follows either way). */
-    int (*init)(void *ctx);
+    int (*init)(void *ctx, const sim_plant_config *cfg);
 
     /* Decodes a control message (exactly size bytes) and keeps it for reset; 0, or -1 when
      * malformed. */

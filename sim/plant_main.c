@@ -30,6 +30,14 @@ int sim_plant_main(int argc, char **argv, const sim_plant_program *program)
             cfg.lcm_cmd_url = argv[++i];
         } else if (strcmp(argv[i], "--suffix") == 0 && i + 1 < argc) {
             cfg.suffix = argv[++i];
+        } else if (program->robot_from_name && strcmp(argv[i], "--robot") == 0 &&
+                   i + 1 < argc) {
+            cfg.robot = program->robot_from_name(argv[++i]);
+            if (!cfg.robot) {
+                fprintf(stderr, "%s: unknown robot '%s'\n", name, argv[i]);
+                fputs(program->usage, stderr);
+                return 2;
+            }
         } else if (strcmp(argv[i], "--quiet") == 0) {
             cfg.quiet = 1;
         } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {

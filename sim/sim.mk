@@ -49,7 +49,8 @@ $(SIM_BIN)/sim_measure: $(SIM_OBJ)/measure.o $(SIM_PLANT_OBJS) $(SIM_WORLD_OBJS)
 # Prints the dribbler limits and the real-time factor quoted in docs/dribbler.md and
 # docs/simulator.md (no network: the plant round trip runs over memq://).
 sim-measure: $(SIM_BIN)/sim_measure
-	$(SIM_BIN)/sim_measure
+	$(SIM_BIN)/sim_measure --robot roller
+	$(SIM_BIN)/sim_measure --robot guide
 
 # ---- tests ----------------------------------------------------------------------------------
 SIM_TEST_DIR   := test/sim

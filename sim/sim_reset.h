@@ -18,5 +18,6 @@
 #define SIM_RESET_OVERLAP 9           /* the ball overlaps the robot */
 #define SIM_RESET_OUT_OF_STOPS 10     /* an arm joint outside its stops */
 #define SIM_RESET_WORLD_REFUSED 11    /* the checks passed but the world refused it */
+#define SIM_RESET_WRONG_ROBOT 12      /* sim_ctrl_t.robot is not the robot simulated */
 
 #endif

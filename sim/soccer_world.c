@@ -41,6 +41,7 @@ typedef enum geom_role {
     ROLE_BACKPLATE,
     ROLE_GUIDE,
     ROLE_ROLLER,
+    ROLE_BAR,
     ROLE_BALL
 } geom_role;
 
@@ -58,7 +59,9 @@ struct sim_soccer {
 
     dGeomID floor, wall[4];
     dGeomID chassis_box, caster[2], wheel_geom[2];
-    dGeomID backplate, guide[2], roller;
+    dGeomID backplate, guide[2], roller;      /* the roller robot's dribbler */
+    dGeomID bar[SIM_SOCCER_BAR_MAX_SEGMENTS]; /* the guide robot's */
+    int n_bar;
     dGeomID ball_geom;
 
     sim_diff_drive drive;
@@ -87,9 +90,30 @@ int64_t sim_soccer_solver_messages(void)
 
 /* ---- parameters ------------------------------------------------------------------------- */
 
+const char *sim_soccer_robot_name(int robot)
+{
+    switch (robot) {
+    case SIM_ROBOT_ROLLER:
+        return "roller";
+    case SIM_ROBOT_GUIDE:
+        return "guide";
+    default:
+        return NULL;
+    }
+}
+
+int sim_soccer_robot_from_name(const char *name)
+{
+    for (int r = SIM_ROBOT_ROLLER; r <= SIM_ROBOT_GUIDE; r++)
+        if (name && strcmp(name, sim_soccer_robot_name(r)) == 0)
+            return r;
+    return 0;
+}
+
 void sim_soccer_params_default(sim_soccer_params *p)
 {
     memset(p, 0, sizeof *p);
+    p->robot = SIM_ROBOT_ROLLER;
     p->drive.track = 0.33;
     p->drive.top_speed = 2.0;
     /* A Pioneer's firmware ramps wheel speeds; 2.5 m/s^2 reaches top speed in 0.8 s. */
@@ -118,6 +142,7 @@ void sim_soccer_params_default(sim_soccer_params *p)
     p->guide_radius = 0.01;
     p->guide_clearance = 0.002;
     p->guide_depth_frac = 1.0 / 3.0;
+    p->bar_segments = 7;
     p->guide_mu = 0.2;     /* smooth plastic posts */
     p->backplate_mu = 0.3; /* felt-covered plate */
     p->roller_radius = 0.02;
@@ -136,6 +161,18 @@ void sim_soccer_params_default(sim_soccer_params *p)
     p->held_back_tol = 0.02;
     p->held_front_tol = 0.03;
     p->held_side_tol = 0.04;
+}
+
+int sim_soccer_params_for(int robot, sim_soccer_params *p)
+{
+    if (!sim_soccer_robot_name(robot))
+        return SIM_E_INVALID;
+    /* The paper's robot differs only in its ball handling (docs/dribbler.md lists why each
+       of the other figures stays): the bar takes the plate's, the posts' and the roller's
+       place, of the posts' material, at most a third of the ball inside the hull. */
+    sim_soccer_params_default(p);
+    p->robot = robot;
+    return SIM_OK;
 }
 
 const sim_soccer_params *sim_soccer_get_params(const sim_soccer *w)
@@ -166,6 +203,43 @@ static void roller_position(const sim_soccer_params *p, double out[2])
     double reach = p->ball_radius + p->roller_radius - p->roller_preload_depth;
     out[0] = SIM_SOCCER_DRIBBLER_OFFSET - reach * sin(p->roller_contact_angle);
     out[1] = p->ball_radius + reach * cos(p->roller_contact_angle);
+}
+
+/* The guide robot's bar: n segments whose centrelines are tangent, at their midpoints, to
+ * the arc of radius r + clearance + guide_radius around (DRIBBLER_OFFSET + clearance, 0),
+ * so a ball resting on the back segment has its centre at the dribbler offset. The arc
+ * spans +-theta_end from the back, where theta_end puts the ends' front (the last vertex
+ * plus the capsule's cap) 2 r guide_depth_frac ahead of the ball's back: the line joining
+ * the ends is the front of the convex hull. vx, vy: the n + 1 vertices, robot frame. */
+static int bar_vertices(const sim_soccer_params *p, double vx[], double vy[])
+{
+    const int n = p->bar_segments;
+    const double c = p->guide_clearance, r = p->ball_radius, rb = p->guide_radius;
+    const double cx = SIM_SOCCER_DRIBBLER_OFFSET + c, rc = r + c + rb;
+    const double back = SIM_SOCCER_DRIBBLER_OFFSET - r;
+    const double end_x = back + 2.0 * r * p->guide_depth_frac - rb;
+    double theta = acos(fmin(1.0, (cx - end_x) / rc));
+    for (int k = 0; k < 50; k++) { /* the vertices lie out at rc / cos(half a segment) */
+        const double rv = rc / cos(theta / n);
+        theta = acos(fmin(1.0, (cx - end_x) / rv));
+    }
+    const double rv = rc / cos(theta / n);
+    for (int i = 0; i <= n; i++) {
+        const double a = -theta + 2.0 * theta * i / n;
+        vx[i] = cx - rv * cos(a);
+        vy[i] = rv * sin(a);
+    }
+    return n;
+}
+
+/* 2D distance from (x, y) to the segment (ax, ay)-(bx, by). */
+static double segment_distance(double x, double y, double ax, double ay, double bx, double by)
+{
+    const double ux = bx - ax, uy = by - ay;
+    const double len2 = ux * ux + uy * uy;
+    double t = len2 > 0.0 ? ((x - ax) * ux + (y - ay) * uy) / len2 : 0.0;
+    t = fmin(1.0, fmax(0.0, t));
+    return hypot(x - ax - t * ux, y - ay - t * uy);
 }
 
 int sim_soccer_pocket_contains(const sim_soccer_params *p, double rx, double ry, double rphi,
@@ -263,9 +337,18 @@ int sim_soccer_init_reason(const sim_soccer_params *p, const sim_soccer_init *in
         int clear_wheels = sqrt(fx * fx + wy * wy + wz * wz) >= r + p->wheel_radius - tol;
         int in_pocket = sim_soccer_pocket_contains(p, in->robot_x, in->robot_y, in->robot_phi,
                                                    in->ball_x, in->ball_y);
-        if (!clear_chassis || !clear_wheels || !clear_plate || !clear_posts
-            || !(clear_roller || in_pocket))
-        {
+        int clear_dribbler = clear_plate && clear_posts && (clear_roller || in_pocket);
+        if (p->robot == SIM_ROBOT_GUIDE) {
+            /* the bar: segments at the ball centre's height, so the 2D distance decides */
+            double vx[SIM_SOCCER_BAR_MAX_SEGMENTS + 1], vy[SIM_SOCCER_BAR_MAX_SEGMENTS + 1];
+            int n = bar_vertices(p, vx, vy);
+            clear_dribbler = 1;
+            for (int i = 0; i < n; i++)
+                if (segment_distance(fx, fy, vx[i], vy[i], vx[i + 1], vy[i + 1]) <
+                    r + p->guide_radius - tol)
+                    clear_dribbler = 0;
+        }
+        if (!clear_chassis || !clear_wheels || !clear_dribbler) {
             problem = "ball overlaps the robot";
             reason = SIM_RESET_OVERLAP;
         }
@@ -356,8 +439,25 @@ static void build_robot(sim_soccer *w, const sim_soccer_init *in)
         set_offset_robot(w->caster[i], x, 0, p->caster_radius, p);
     }
 
-    /* Dribbler pocket: the back plate's face is where the held ball's back touches. */
-    {
+    if (p->robot == SIM_ROBOT_GUIDE) {
+        /* The concave bar: one capsule per segment, horizontal, at the ball centre's height
+           (a capsule's axis is its local z: turn it into the segment's direction). */
+        double vx[SIM_SOCCER_BAR_MAX_SEGMENTS + 1], vy[SIM_SOCCER_BAR_MAX_SEGMENTS + 1];
+        w->n_bar = bar_vertices(p, vx, vy);
+        for (int i = 0; i < w->n_bar; i++) {
+            double ux = vx[i + 1] - vx[i], uy = vy[i + 1] - vy[i];
+            double len = hypot(ux, uy);
+            dMatrix3 Rs;
+            w->bar[i] = add_geom(dCreateCapsule(w->space, p->guide_radius, len), w->chassis,
+                                 CAT_ROBOT, CAT_BALL);
+            set_offset_robot(w->bar[i], 0.5 * (vx[i] + vx[i + 1]), 0.5 * (vy[i] + vy[i + 1]),
+                             p->ball_radius, p);
+            /* z onto (ux, uy, 0): about the axis (-uy, ux, 0) by a quarter turn */
+            dRFromAxisAndAngle(Rs, -uy / len, ux / len, 0, M_PI / 2);
+            dGeomSetOffsetRotation(w->bar[i], Rs);
+        }
+    } else {
+        /* Dribbler pocket: the back plate's face is where the held ball's back touches. */
         double thick = 0.01, height = 0.10;
         double guide[2];
         guide_position(p, guide);
@@ -445,6 +545,9 @@ static void build_world(sim_soccer *w, const sim_soccer_init *in)
 
 sim_soccer *sim_soccer_create(const sim_soccer_params *params)
 {
+    if (params && (!sim_soccer_robot_name(params->robot) || params->bar_segments < 1 ||
+                   params->bar_segments > SIM_SOCCER_BAR_MAX_SEGMENTS))
+        return NULL;
     sim_soccer *w = calloc(1, sizeof *w);
     if (!w)
         return NULL;
@@ -508,6 +611,9 @@ static geom_role role_of(const sim_soccer *w, dGeomID g)
         return ROLE_BACKPLATE;
     if (g == w->roller)
         return ROLE_ROLLER;
+    for (int i = 0; i < w->n_bar; i++)
+        if (g == w->bar[i])
+            return ROLE_BAR;
     return ROLE_NONE;
 }
 
@@ -547,6 +653,7 @@ static int ball_surface(const sim_soccer *w, geom_role other, dSurfaceParameters
         s->mu = p->backplate_mu;
         break;
     case ROLE_GUIDE:
+    case ROLE_BAR:
         s->mu = p->guide_mu;
         break;
     case ROLE_ROLLER:

@@ -1,5 +1,8 @@
 /* The soccer world in ODE: a Pioneer-like differential-drive robot with a physical dribbler,
- * a FIFA size-5 ball and a RoboCup mid-size field. No LCM here: the plant loop (plant.c)
+ * a FIFA size-5 ball and a RoboCup mid-size field. Two robots share the chassis and drive and
+ * differ in how they hold the ball (docs/dribbler.md): "roller" (a back plate, two guide
+ * posts and a driven roller) and "guide" (the paper's robot: a passive concave bar, no
+ * driven parts). No LCM here: the plant loop (plant.c)
  * wraps this module; tests and the measurement program drive it directly.
  *
  * Frames: field frame x right, y up (the field's long side along x), z vertical, origin at
@@ -25,6 +28,18 @@ extern "C" {
 #define SIM_SOCCER_FIELD_HALF_WIDTH 6.0  /* lines at y = +-6 m */
 #define SIM_SOCCER_WALL_MARGIN 1.0       /* walls 1 m outside the lines */
 
+/* The robots, by the ids state_t.ROBOT_* and sim_ctrl_t carry. */
+typedef enum sim_soccer_robot {
+    SIM_ROBOT_ROLLER = 1, /* driven roller: brakes and turns with the ball */
+    SIM_ROBOT_GUIDE = 2   /* the paper's robot: a passive concave ball guide */
+} sim_soccer_robot;
+#define SIM_SOCCER_BAR_MAX_SEGMENTS 15
+
+/* "roller", "guide"; NULL for any other id. */
+const char *sim_soccer_robot_name(int robot);
+/* The id of a robot's name, 0 if there is no such robot. */
+int sim_soccer_robot_from_name(const char *name);
+
 /* Return codes: 0 ok, negative errors. */
 enum {
     SIM_OK = 0,
@@ -35,6 +50,7 @@ enum {
 /* Every physical constant of the world. sim_soccer_params_default() gives the nominal robot;
  * the measurement program varies some of them (e.g. the acceleration limit). */
 typedef struct sim_soccer_params {
+    int robot;                   /* sim_soccer_robot: which ball handling is built */
     sim_diff_drive_params drive; /* firmware: track, top speed, acceleration limit */
 
     /* robot */
@@ -53,12 +69,18 @@ typedef struct sim_soccer_params {
     double ball_floor_mu;      /* sliding friction ball-floor */
     double ball_rolling_rho;   /* ODE rolling-friction coefficient (torque / normal force) [m] */
 
-    /* dribbler: a back plate, two vertical guide posts and a driven, compliant roller */
-    double guide_radius;       /* [m] */
-    double guide_clearance;    /* lateral play of the held ball between the posts [m] */
-    double guide_depth_frac;   /* how much of the ball's diameter lies behind the posts'
-                                  contact points (RoboCup: at most 1/3 inside the hull) */
-    double guide_mu;
+    /* dribbler of the roller robot: a back plate, two vertical guide posts and a driven,
+       compliant roller; of the guide robot: a concave bar of horizontal capsule segments
+       around the held ball's back, at its centre's height. Both keep at most a third of the
+       ball's diameter inside the robot's convex hull (the RoboCup mid-size rule). */
+    double guide_radius;       /* posts; the bar's segments [m] */
+    double guide_clearance;    /* play of the held ball: between the posts; from the bar's
+                                  arc, whose back touches a ball at the dribbler offset [m] */
+    double guide_depth_frac;   /* how much of the ball's diameter lies inside the hull:
+                                  behind the posts' contact points, or behind the line
+                                  joining the bar's ends (RoboCup: at most 1/3) */
+    int bar_segments;          /* the bar's straight segments (odd: one at the back) */
+    double guide_mu;           /* posts; the bar */
     double backplate_mu;
     double roller_radius;      /* [m] */
     double roller_contact_angle; /* roller-ball contact, from the ball's top towards the
@@ -79,6 +101,9 @@ typedef struct sim_soccer_params {
 } sim_soccer_params;
 
 void sim_soccer_params_default(sim_soccer_params *p);
+/* The parameters of one robot (the default is the roller robot's); SIM_E_INVALID, and *p
+ * untouched, for an unknown robot. */
+int sim_soccer_params_for(int robot, sim_soccer_params *p);
 
 /* The initial world of an episode. */
 typedef struct sim_soccer_init {
@@ -113,7 +138,8 @@ typedef struct sim_soccer_state {
 typedef struct sim_soccer sim_soccer;
 
 /* Creates a world with the given parameters (NULL: defaults), in the state of a default
- * reset (robot at the origin facing +x, ball 1 m ahead). Calls dInitODE2 on first use. */
+ * reset (robot at the origin facing +x, ball 1 m ahead). Calls dInitODE2 on first use.
+ * NULL for an unknown robot or a bar_segments outside 1..SIM_SOCCER_BAR_MAX_SEGMENTS. */
 sim_soccer *sim_soccer_create(const sim_soccer_params *params);
 void sim_soccer_destroy(sim_soccer *w);
 

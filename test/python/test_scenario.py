@@ -122,7 +122,7 @@ def test_profile_and_body_limits_are_the_simulators():
     for name in ("chassis_length", "chassis_width", "ball_radius", "guide_radius",
                  "guide_clearance", "guide_depth_frac", "roller_radius",
                  "roller_contact_angle", "roller_preload_depth", "held_back_tol",
-                 "held_front_tol", "held_side_tol"):
+                 "held_front_tol", "held_side_tol", "bar_segments"):
         assert getattr(scenario, name.upper()) == pytest.approx(params[name], abs=1e-12), name
     header = (ROOT / "sim" / "soccer_world.h").read_text()
     off = float(re.search(r"#define SIM_SOCCER_DRIBBLER_OFFSET ([0-9.]+)", header).group(1))
@@ -181,6 +181,36 @@ def test_ball_overlapping_the_robot(ball, part):
         with pytest.raises(scenario.ScenarioError,
                            match=rf"s.json: ball: the ball at .* overlaps the robot at "
                                  rf"\(0, 1, phi 0\) \(its {part};"):
+            scenario.parse(obj, "s.json")
+
+
+def test_robot_type_defaults_to_the_roller_robot_and_names_a_bad_one():
+    assert scenario.parse(copy.deepcopy(GOOD), "s.json").robot_type == "roller"
+    obj = copy.deepcopy(GOOD)
+    obj["robot_type"] = "guide"
+    sc = scenario.parse(obj, "s.json")
+    assert sc.robot_type == "guide" and sc.to_json()["robot_type"] == "guide"
+    obj["robot_type"] = "pioneer"
+    with pytest.raises(scenario.ScenarioError,
+                       match=r's.json: robot_type: "pioneer" is not one of roller, guide'):
+        scenario.parse(obj, "s.json")
+
+
+@pytest.mark.parametrize("ball, part", [
+    ((0.34, 1.0), None),                # held: resting on the bar's back
+    ((0.335, 1.0), "bar"),              # 5 mm into the bar's back
+    ((0.40, 1.13), "bar"),              # through the bar's side, off the pocket
+    ((0.36, 1.0), None),                # 2 cm ahead of the back, on the axis
+    ((0.0, 1.31), "wheel"),             # the body is the roller robot's
+])
+def test_the_guide_robots_bar(ball, part):
+    obj = mutate("ball.x", ball[0])
+    obj["ball"]["y"] = ball[1]
+    obj["robot_type"] = "guide"
+    if part is None:
+        scenario.parse(obj, "s.json")
+    else:
+        with pytest.raises(scenario.ScenarioError, match=rf"\(its {part};"):
             scenario.parse(obj, "s.json")
 
 

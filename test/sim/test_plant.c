@@ -23,6 +23,7 @@ static srmsg_sim_ctrl_t reset_msg(int32_t seq, int lockstep)
     m.lockstep = (int8_t)lockstep;
     m.seed = 5;
     m.domain = SRMSG_STATE_T_DOMAIN_SOCCER;
+    m.robot = SRMSG_STATE_T_ROBOT_ROLLER;
     m.robot_x = -3.0;
     m.robot_y = 1.0;
     m.robot_v = 0.2;
@@ -61,6 +62,7 @@ static void reset_publishes_tick_zero_of_its_epoch(void **state)
     assert_int_equal(s->epoch, 11);
     assert_int_equal(s->utime, 0);
     assert_int_equal(s->domain, SRMSG_STATE_T_DOMAIN_SOCCER);
+    assert_int_equal(s->robot, SRMSG_STATE_T_ROBOT_ROLLER);
     assert_near(s->robot_x, -3.0, 0.0);
     assert_near(s->robot_v, 0.2, 1e-12);
     assert_true(s->ball_held);
@@ -154,6 +156,11 @@ static void spoil_domain(srmsg_sim_ctrl_t *m)
     m->domain = 0;
 }
 
+static void spoil_robot(srmsg_sim_ctrl_t *m)
+{
+    m->robot = SRMSG_STATE_T_ROBOT_GUIDE; /* a scenario for the robot not simulated */
+}
+
 static void bad_resets_are_counted_and_ignored(void **state)
 {
     fixture *f = *state;
@@ -189,6 +196,7 @@ static void bad_resets_are_counted_and_ignored(void **state)
         {spoil_robot_x, SRMSG_SIM_STATUS_T_RESET_ROBOT_OUT_OF_FIELD},
         {spoil_ball_y, SRMSG_SIM_STATUS_T_RESET_NOT_FINITE},
         {spoil_domain, SRMSG_SIM_STATUS_T_RESET_BAD_DOMAIN},
+        {spoil_robot, SRMSG_SIM_STATUS_T_RESET_WRONG_ROBOT},
     };
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         bad = good;
@@ -215,7 +223,7 @@ static void bad_resets_are_counted_and_ignored(void **state)
     start_episode(f, &good);
 
     sim_plant_get_counters(f->plant, &c1);
-    assert_int_equal(c1.n_malformed - c0.n_malformed, 4 + 5);
+    assert_int_equal(c1.n_malformed - c0.n_malformed, 4 + 6);
     assert_int_equal(c1.n_reset, c0.n_reset + 2); /* 15, then 14 again */
     assert_int_equal(sim_plant_epoch(f->plant), 14);
     assert_int_equal(f->n_states, 1);
@@ -374,6 +382,32 @@ static void pump_split(sim_plant *p, lcm_t *out)
         ;
 }
 
+/* A plant made for the guide robot simulates it, says so in every state, and refuses a
+ * scenario for the roller robot. */
+static void a_guide_plant_simulates_the_guide_robot(void **state)
+{
+    (void)state;
+    static fixture g;
+    memset(&g, 0, sizeof g);
+    sim_plant_config cfg = fixture_config(&g);
+    cfg.suffix = "_T";
+    cfg.robot = SIM_ROBOT_GUIDE;
+    g.plant = sim_plant_create(&cfg);
+    assert_non_null(g.plant);
+    g.lcm = sim_plant_lcm(g.plant);
+    lcm_subscribe(g.lcm, "SR_STATE_T", on_state, &g);
+    lcm_subscribe(g.lcm, "SR_SIM_STATUS_T", on_status, &g);
+    srmsg_sim_ctrl_t m = reset_msg(3, 1);
+    send_ctrl(&g, &m);
+    assert_int_equal(g.status.reset_status, SRMSG_SIM_STATUS_T_RESET_WRONG_ROBOT);
+    assert_int_equal(g.n_states, 0);
+    m.robot = SRMSG_STATE_T_ROBOT_GUIDE;
+    start_episode(&g, &m);
+    assert_int_equal(last_state(&g)->robot, SRMSG_STATE_T_ROBOT_GUIDE);
+    assert_int_equal(sim_soccer_get_params(sim_plant_world(g.plant))->robot, SIM_ROBOT_GUIDE);
+    sim_plant_destroy(g.plant);
+}
+
 /* --lcm-state / --lcm-cmd: SR_STATE goes out and SR_CMD comes in on instances of their own
  * (distinct memq:// instances stand for distinct multicast ports); overrides equal to
  * lcm_url, or absent, share its instance. */
@@ -478,6 +512,7 @@ int main(void)
         cmocka_unit_test(a_held_tick_does_not_stall),
         cmocka_unit_test(quit_ends_the_loop),
         cmocka_unit_test(states_and_commands_on_their_own_instances),
+        cmocka_unit_test(a_guide_plant_simulates_the_guide_robot),
     };
     /* one plant for the group: the tests run in order and share it */
     return cmocka_run_group_tests_name("sim_plant", tests, setup, teardown);

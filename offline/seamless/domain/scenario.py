@@ -41,6 +41,7 @@ BALL_RADIUS = soccer.BALL_RADIUS   # ball_radius 0.11 m
 GUIDE_RADIUS = 0.01                # guide_radius: the dribbler's two posts [m]
 GUIDE_CLEARANCE = 0.002            # guide_clearance [m]
 GUIDE_DEPTH_FRAC = 1.0 / 3.0       # guide_depth_frac
+BAR_SEGMENTS = 7                   # bar_segments: the guide robot's concave bar
 ROLLER_RADIUS = 0.02               # roller_radius [m]
 ROLLER_CONTACT_ANGLE = 25.0 * math.pi / 180.0   # roller_contact_angle [rad]
 ROLLER_PRELOAD_DEPTH = 0.002       # roller_preload_depth [m]
@@ -101,10 +102,12 @@ class Scenario:
     profile: Profile = field(default_factory=Profile)
     source: str = "<memory>"
     plan: PlanTask = None
+    robot_type: str = soccer.DEFAULT_ROBOT   # which robot (soccer.ROBOTS)
 
     def to_json(self):
         return {
             "format": FORMAT, "name": self.name, "domain": self.domain, "seed": self.seed,
+            "robot_type": self.robot_type,
             "robot": {"x": self.robot.x, "y": self.robot.y, "phi": self.robot.phi,
                       "v": self.robot.v},
             "ball": {"x": self.ball.x, "y": self.ball.y},
@@ -199,10 +202,30 @@ def _rect_distance(x, y, x0, x1, half_w):
     return math.hypot(ox, oy)
 
 
-def ball_overlap(robot, ball):
+def bar_vertices():
+    """The guide robot's concave bar, robot frame: bar_vertices in sim/soccer_world.c."""
+    n, c, r, rb = BAR_SEGMENTS, GUIDE_CLEARANCE, BALL_RADIUS, GUIDE_RADIUS
+    cx, rc = soccer.DRIBBLER_OFFSET + c, r + c + rb
+    end_x = soccer.DRIBBLER_OFFSET - r + 2.0 * r * GUIDE_DEPTH_FRAC - rb
+    theta = math.acos(min(1.0, (cx - end_x) / rc))
+    for _ in range(50):
+        theta = math.acos(min(1.0, (cx - end_x) * math.cos(theta / n) / rc))
+    rv = rc / math.cos(theta / n)
+    angles = [-theta + 2.0 * theta * i / n for i in range(n + 1)]
+    return [(cx - rv * math.cos(a), rv * math.sin(a)) for a in angles]
+
+
+def _segment_distance(x, y, a, b):
+    ux, uy = b[0] - a[0], b[1] - a[1]
+    t = ((x - a[0]) * ux + (y - a[1]) * uy) / (ux * ux + uy * uy)
+    t = min(1.0, max(0.0, t))
+    return math.hypot(x - a[0] - t * ux, y - a[1] - t * uy)
+
+
+def ball_overlap(robot, ball, robot_type=soccer.DEFAULT_ROBOT):
     """The part of the robot the ball overlaps ("chassis", "wheel", "back plate", "guide posts",
-    "roller"), or None: sim_soccer_validate_init's check (sim/soccer_world.c), the same
-    geometry. A ball in the dribbler's pocket may overlap the roller (by design)."""
+    "roller", "bar"), or None: sim_soccer_validate_init's check (sim/soccer_world.c), the
+    same geometry. A ball in the roller robot's pocket may overlap the roller (by design)."""
     dx, dy = ball.x - robot.x, ball.y - robot.y
     c, s = math.cos(robot.phi), math.sin(robot.phi)
     fx, fy = c * dx + s * dy, -s * dx + c * dy
@@ -221,6 +244,12 @@ def ball_overlap(robot, ball):
     wy, wz = abs(fy) - 0.5 * TRACK, r - WHEEL_RADIUS
     if math.sqrt(fx * fx + wy * wy + wz * wz) < r + WHEEL_RADIUS - tol:
         return "wheel"
+    if robot_type == "guide":
+        bar = bar_vertices()
+        if any(_segment_distance(fx, fy, a, b) < r + GUIDE_RADIUS - tol
+               for a, b in zip(bar, bar[1:])):
+            return "bar"
+        return None
     if _rect_distance(fx, fy, plate_face - 0.01, plate_face, guide[1]) < r - tol:
         return "back plate"
     if math.hypot(fx - guide[0], abs(fy) - guide[1]) < r + GUIDE_RADIUS - tol:
@@ -243,9 +272,11 @@ def parse(obj, source="<memory>"):
     domain = r.string("domain", choices=["soccer"])
     name = r.string("name", default=Path(source).stem, required=False)
     seed = r.integer("seed", 0, 2**63 - 1, default=0, required=False)
+    robot_type = r.string("robot_type", choices=list(soccer.ROBOTS),
+                          default=soccer.DEFAULT_ROBOT, required=False)
     robot = _field_pose(r, "robot", with_speed=True)
     ball = _field_pose(r, "ball", with_speed=False, with_heading=False)
-    part = ball_overlap(robot, ball)
+    part = ball_overlap(robot, ball, robot_type)
     if part is not None:
         r.fail("ball", f"the ball at ({ball.x:g}, {ball.y:g}) overlaps the robot at "
                f"({robot.x:g}, {robot.y:g}, phi {robot.phi:g}) (its {part}; radius "
@@ -273,9 +304,10 @@ def parse(obj, source="<memory>"):
         if not task.problem_path.exists():
             t.fail("problem", f"no {task.problem}.pddl in offline/domains/{task.domain}/")
         t.no_unknown({"domain", "problem"})
-    r.no_unknown({"format", "domain", "name", "seed", "robot", "ball", "goal", "max_time",
-                  "profile", "plan"})
-    return Scenario(name, domain, seed, robot, ball, goal, max_time, profile, source, task)
+    r.no_unknown({"format", "domain", "name", "seed", "robot_type", "robot", "ball", "goal",
+                  "max_time", "profile", "plan"})
+    return Scenario(name, domain, seed, robot, ball, goal, max_time, profile, source, task,
+                    robot_type)
 
 
 def load(path):

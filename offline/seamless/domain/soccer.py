@@ -11,6 +11,20 @@ from seamless.native import import_lcm_types
 # The runtime's own values of these (sr_limit) are checked against them by test_limits.
 DRIBBLER_OFFSET = 0.34          # [m], docs/protocol.md
 BALL_RADIUS = 0.11              # [m], a FIFA size-5 ball
+# The soccer robots (docs/dribbler.md), by name: their ids are state_t.ROBOT_* (test_limits
+# checks), what a simulator and a runtime are started with (--robot) and a scenario names.
+ROBOTS = {"roller": 1,      # a driven roller holds the ball: brakes and turns with it
+          "guide": 2}       # the paper's robot: a passive concave ball guide, no driven parts
+DEFAULT_ROBOT = "roller"
+
+
+def robot_id(name):
+    """state_t.ROBOT_* of a robot's name; a ValueError naming the robots for any other."""
+    if name not in ROBOTS:
+        raise ValueError(f"unknown robot {name!r} (the robots: {', '.join(ROBOTS)})")
+    return ROBOTS[name]
+
+
 # dribbleBall's precondition: the robot can only take the ball at a slow speed (the paper).
 DRIBBLE_ENTRY_SPEED = (0.0, 0.3)
 # The robot's own limit on any speed parameter (SR_ROBOT_V_MAX, docs/simulator.md).

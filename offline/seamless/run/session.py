@@ -16,6 +16,7 @@ from pathlib import Path
 
 import lcm
 
+from seamless.domain import soccer
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME, SR_SIM, SR_SIM_ARM, require_binaries
 from seamless.run import netns
@@ -67,6 +68,7 @@ RESET_REASONS = {
     "RESET_OVERLAP": "the ball overlaps the robot",
     "RESET_OUT_OF_STOPS": "a joint is outside its stops",
     "RESET_WORLD_REFUSED": "the world refused it",
+    "RESET_WRONG_ROBOT": "the scenario's robot is not the one the simulator simulates",
 }
 
 FINAL_STATUS_TIMEOUT = 1.0  # [s] to wait for the simulator's paused status of an episode
@@ -153,7 +155,7 @@ def plan_node_args(task, goal, mode, url, suffix=""):
 class Session:
     def __init__(self, suffix="", url=None, log_dir=None, record_states=True,
                  spawn=True, state_url=None, cmd_url=None, cpus=None, runtime_args=(),
-                 domain="soccer", relay=None):
+                 domain="soccer", relay=None, robot=soccer.DEFAULT_ROBOT):
         """record_states: keep every state of an episode (trajectories, the final ball);
         babbling needs only the events and leaves the states to the two processes.
         spawn=False: drive a runtime and a plant that are already running (a robot on its
@@ -167,7 +169,9 @@ class Session:
         domain: "soccer" (sr_sim) or "arm" (sr_sim_arm, sr_runtime --domain arm, the _ARM
         channels, arm_state_t and arm_ctrl_t).
         relay: a seamless.run.relay.Link: states and commands pass through a relay process
-        that drops and delays them (relay_urls; spawned sessions on the default URLs only)."""
+        that drops and delays them (relay_urls; spawned sessions on the default URLs only).
+        robot: the soccer robot (soccer.ROBOTS) the simulator simulates; its scenarios must
+        name it (else the simulator refuses the reset: RESET_WRONG_ROBOT)."""
         if spawn and not netns.inside():
             raise SessionError("a Session opens LCM multicast sockets: run it inside a "
                                "private network namespace (seamless.run.netns)")
@@ -178,6 +182,8 @@ class Session:
         if domain not in ("soccer", "arm"):
             raise SessionError(f"unknown domain {domain!r}")
         self.domain = domain
+        soccer.robot_id(robot)     # a ValueError for an unknown robot, before any process
+        self.robot = robot
         self._channel_domain = "_ARM" if domain == "arm" else ""
         self.state_type = self.sr.arm_state_t if domain == "arm" else self.sr.state_t
         self.ctrl_type = self.sr.arm_ctrl_t if domain == "arm" else self.sr.sim_ctrl_t
@@ -248,6 +254,8 @@ class Session:
         args = [str(exe), "--lcm", self.url, "--quiet"]
         if name == "runtime":
             args += self._runtime_args
+        elif self.domain == "soccer":
+            args += ["--robot", self.robot]
         state_url = self._rt_state_url if name == "runtime" else self.state_url
         cmd_url = self.cmd_url if name == "runtime" else self._sim_cmd_url
         if state_url != self.url:
@@ -718,6 +726,7 @@ def reset_message(sr, scenario):
     m = sr.sim_ctrl_t()
     m.op = sr.sim_ctrl_t.OP_RESET
     m.domain = sr.state_t.DOMAIN_SOCCER
+    m.robot = soccer.robot_id(scenario.robot_type)
     m.seed = scenario.seed
     m.robot_x, m.robot_y = scenario.robot.x, scenario.robot.y
     m.robot_phi, m.robot_v = scenario.robot.phi, scenario.robot.v
