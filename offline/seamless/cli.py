@@ -60,8 +60,13 @@ def _cmd_episode(args):
             text = a.get("status_text") or ""
             why = "" if a["status"] == "SR_OK" else ": " + text.partition(": ")[2]
             print(f"{a['name']:<14} {a['executed_duration']:7.2f} s  {a['status']}{why}")
+            if args.mode != "default":
+                print(f"  refinement ({args.mode}, action {a['index']}): "
+                      f"{episode.refinement_words(a['refinement'])}")
         print(f"{'total':<14} {result['total_executed_duration']:7.2f} s  "
               f"{'success' if result['success'] else 'FAILED'}")
+        if result["refinement_summary"] is not None:
+            print(result["refinement_summary"])
     return 0 if result["success"] else 1
 
 

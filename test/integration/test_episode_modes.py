@@ -41,8 +41,25 @@ def test_free_parameters_chosen_in_range(episodes, mode):
     assert a["refinement"]["evaluations"] > 1
     assert a["refinement"]["predicted_chosen"] <= a["refinement"]["predicted_at_start"]
     assert d["refinement"]["free_values"] == 0
+    assert (a["refinement"]["outcome"], d["refinement"]["outcome"]) == \
+        ("ran_and_chose", "ran_nothing_free")
+    assert res["refinement_summary"] == (f"refinement ran at 2 of 2 actions ({mode} mode): "
+                                         "ran and chose at action 0; ran, nothing free at "
+                                         "action 1")
     assert res["refinement_wall_time"] is not None and res["refinement_wall_time"] >= 0.0
     assert res["refinement_evaluations"] >= a["refinement"]["evaluations"]
+
+
+def test_refined_text_says_refinement_ran():
+    from conftest import run_cli
+    r = run_cli("episode", SCENARIO, "--mode", "refined")
+    assert r.returncode == 0, r.stderr + r.stdout
+    lines = r.stdout.splitlines()
+    assert lines[1].startswith("  refinement (refined, action 0): ran and chose: 2 free "
+                               "values, predicted "), lines
+    assert lines[3].startswith("  refinement (refined, action 1): ran, nothing free: "), lines
+    assert lines[-1] == ("refinement ran at 2 of 2 actions (refined mode): ran and chose at "
+                         "action 0; ran, nothing free at action 1")
 
 
 def test_greedy_optimises_the_approach_alone(episodes):
@@ -95,6 +112,7 @@ def test_refined_predicts_a_shorter_chain_than_default_and_greedy(episodes):
 
 def test_default_mode_reports_no_refinement(episodes):
     res = episodes["default"]
-    assert res["refinement_wall_time"] is None
+    assert res["refinement_wall_time"] is None and res["refinement_summary"] is None
     assert all(a["refinement"]["free_values"] == 0 for a in res["actions"])
+    assert all(a["refinement"]["outcome"] == "not_in_mode" for a in res["actions"])
     assert all(a["predicted_duration"] > 0 for a in res["actions"])

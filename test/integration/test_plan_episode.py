@@ -34,6 +34,8 @@ def test_soccer_plan_is_executed_and_refined(soccer_refined):
     assert 0.0 <= free["vtrag"]["value"] <= 0.3
     a = res["actions"][0]
     assert a["refinement"]["status"] == "SR_OK" and a["refinement"]["free_values"] == 2
+    assert a["refinement"]["outcome"] == "ran_and_chose"
+    assert res["refinement_summary"].startswith("refinement ran at 2 of 2 actions")
 
 
 def test_latency_from_request_to_first_command_is_measured(soccer_refined):
@@ -71,6 +73,29 @@ def test_doors_plan_goes_round_the_locked_door():
     assert res["plan"]["steps"] == ["goto", "goto", "goto"]
     assert [a["name"] for a in res["actions"]] == ["goToPose"] * 3
     assert res["success"] and res["robot_goal_error"] <= 0.30
+
+
+@pytest.mark.parametrize("mode", ["greedy", "refined"])
+def test_doors_episode_says_why_refinement_did_not_run(mode):
+    """No goToPose model is linked into the runtime: greedy and refined execute the default
+    fill, and both outputs say so per action and for the episode."""
+    from conftest import run_cli
+    why = "no model of goToPose is linked into the runtime"
+    r = run_cli("episode", SCENARIOS / "plan" / "doors_corridor.json", "--mode", mode, "--json")
+    assert r.returncode == 0, r.stderr + r.stdout
+    res = json.loads(r.stdout)
+    for a in res["actions"]:
+        assert a["refinement"]["status"] == "SR_E_NO_MODEL", a
+        assert a["refinement"]["outcome"] == "did_not_run"
+        assert a["refinement"]["reason"] == why
+    assert res["refinement_summary"] == \
+        f"refinement did not run ({mode} mode): SR_E_NO_MODEL at actions 0, 1, 2: {why}"
+    r = run_cli("episode", SCENARIOS / "plan" / "doors_corridor.json", "--mode", mode)
+    assert r.returncode == 0, r.stderr + r.stdout
+    lines = r.stdout.splitlines()
+    for i in range(3):
+        assert f"  refinement ({mode}, action {i}): did not run: SR_E_NO_MODEL: {why}" in lines
+    assert lines[-1] == res["refinement_summary"]
 
 
 def test_bad_plans_are_refused_and_the_robot_stays_stopped():

@@ -2,8 +2,8 @@
 
 A soccer scenario file (its fixed chain, or its PDDL task on the planning path), or a
 letter drawn by the arm. The JSON (docs/design.md, "Episode JSON"): per action its name,
-parameters (bound and chosen), predicted and executed duration; the total executed
-duration; success; and the refinement's wall time.
+parameters (bound and chosen), predicted and executed duration, what became of its
+refinement and why; the total executed duration; success; and the refinement's wall time.
 """
 import math
 from types import SimpleNamespace
@@ -93,15 +93,58 @@ def final_world(trace):
     return trace.states[-1] if trace.states else None
 
 
-def _refinement_json(rep, mode):
-    """The refinement run as an action started (refine_report_t): none in default mode;
-    status None if a greedy or refined action's report never arrived."""
+# What became of an action's refinement (refinement.outcome), in words.
+OUTCOME_WORDS = {
+    "ran_and_chose": "ran and chose",         # SR_OK and free values chosen
+    "ran_nothing_free": "ran, nothing free",  # SR_OK, no value left to choose
+    "did_not_run": "did not run",             # an error status: the action ran on its fill
+    "no_report": "no report",                 # its refine_report_t never arrived
+    "not_in_mode": "not in this mode",        # default mode does not refine
+}
+
+
+def _refinement_outcome(rep, mode):
     if rep is None:
-        return {"status": "SR_OK" if mode == "default" else None, "free_values": 0,
+        return "not_in_mode" if mode == "default" else "no_report"
+    if rep.status != native.SR_OK:
+        return "did_not_run"
+    return "ran_and_chose" if rep.n_vars else "ran_nothing_free"
+
+
+def _refinement_reason(outcome, rep, without_model):
+    """Why, in plain words (the one place for them): an error status in the runtime's own
+    words (sr/status.h), SR_E_NO_MODEL with the actions it lacked a model of."""
+    if outcome == "not_in_mode":
+        return "default mode keeps the default fill"
+    if outcome == "no_report":
+        return "the runtime's refinement report (SR_REFINE) for this action never arrived"
+    if outcome == "ran_nothing_free":
+        return "every value it would choose is bound or measured at the action's start"
+    if outcome == "ran_and_chose":
+        return (f"{rep.n_vars} free value{'s' if rep.n_vars != 1 else ''}, predicted "
+                f"{rep.cost_start:.2f} s at the start, {rep.cost:.2f} s as chosen "
+                f"({rep.evals} evaluations, {rep.wall_us * 1e-3:.2f} ms"
+                f"{'; the deadline ended it' if rep.deadline_hit else ''})")
+    if status_name(rep.status) == "SR_E_NO_MODEL" and without_model:
+        return f"no model of {' or '.join(without_model)} is linked into the runtime"
+    return status_text(rep.status).partition(": ")[2]
+
+
+def _refinement_json(rep, mode, without_model=()):
+    """The refinement run as an action started (refine_report_t): none in default mode;
+    status None if a greedy or refined action's report never arrived. outcome and reason:
+    what became of it and why. without_model: the actions it covered that have no model."""
+    outcome = _refinement_outcome(rep, mode)
+    reason = _refinement_reason(outcome, rep, without_model)
+    if rep is None:
+        return {"status": "SR_OK" if mode == "default" else None, "outcome": outcome,
+                "reason": reason, "free_values": 0,
                 "evaluations": 0, "wall_time": 0.0, "deadline_hit": False,
                 "predicted_at_start": None, "predicted_chosen": None}
     return {
         "status": status_name(rep.status),
+        "outcome": outcome,
+        "reason": reason,
         "free_values": rep.n_vars,
         "evaluations": rep.evals,
         "wall_time": rep.wall_us * 1e-6,
@@ -111,7 +154,22 @@ def _refinement_json(rep, mode):
     }
 
 
-def _action_json(ev, chain_action, mode, rep=None):
+def _without_model(chain, events, mode):
+    """{action index: names of the actions its refinement covers (greedy: it; refined: it
+    and the rest) that have no model}: those whose events carry no prediction (the runtime
+    predicts every action it has a model of, exec_event_t.predicted_duration)."""
+    predicted = {e.name for e in events if e.predicted_duration >= 0}
+    unmodelled = {e.name for e in events if e.predicted_duration < 0} - predicted
+    names = {t: n for n, t in native.action_types().items()}
+    out = {}
+    for i in range(chain.n_actions):
+        last = chain.n_actions if mode == "refined" else i + 1
+        covered = dict.fromkeys(names.get(chain.actions[k].type) for k in range(i, last))
+        out[i] = [n for n in covered if n in unmodelled]
+    return out
+
+
+def _action_json(ev, chain_action, mode, rep=None, without_model=()):
     """One action's JSON: its event, and from the runtime's chain report which parameters
     were free and the range each had (intersected over its id by the runtime)."""
     names = soccer.PARAMS
@@ -128,13 +186,46 @@ def _action_json(ev, chain_action, mode, rep=None):
         "param_ids": {names[i]: ev.param_id[i] for i in range(n)},
         "free": free,
         "predicted_duration": ev.predicted_duration if ev.predicted_duration >= 0 else None,
-        "refinement": _refinement_json(rep, mode),
+        "refinement": _refinement_json(rep, mode, without_model),
         "executed_duration": ev.executed_duration,
         "start_tick": ev.start_tick,
         "end_tick": ev.end_tick,
         "status": status_name(ev.status),
         "status_text": status_text(ev.status),
     }
+
+
+def refinement_words(ref):
+    """One action's refinement in words: "did not run: SR_E_NO_MODEL: no model of ..."."""
+    status = f"{ref['status']}: " if ref["outcome"] == "did_not_run" else ""
+    return f"{OUTCOME_WORDS[ref['outcome']]}: {status}{ref['reason']}"
+
+
+def refinement_summary(actions, mode):
+    """The episode's refinement in one line; None in default mode. When no action's
+    refinement ran: "refinement did not run (refined mode): SR_E_... at actions ...: why"."""
+    if mode == "default":
+        return None
+    if not actions:
+        return f"refinement did not run ({mode} mode): no action started"
+    groups = {}   # (outcome, status, reason) -> action indices
+    for a in actions:
+        r = a["refinement"]
+        key = (r["outcome"], r["status"] if r["outcome"] == "did_not_run" else None,
+               r["reason"] if r["outcome"] in ("did_not_run", "no_report") else None)
+        groups.setdefault(key, []).append(a["index"])
+    ran = sum(len(i) for (o, _, _), i in groups.items() if o.startswith("ran_"))
+    parts = []
+    for (outcome, status, reason), idx in groups.items():
+        where = f"action{'s' if len(idx) > 1 else ''} {', '.join(map(str, idx))}"
+        if outcome == "did_not_run" and not ran:
+            parts.append(f"{status} at {where}: {reason}")
+        else:
+            why = "".join(f": {x}" for x in (status, reason) if x)
+            parts.append(f"{OUTCOME_WORDS[outcome]} at {where}{why}")
+    head = f"refinement ran at {ran} of {len(actions)} actions" if ran else \
+        "refinement did not run"
+    return f"{head} ({mode} mode): " + "; ".join(parts)
 
 
 def _unique_free(actions):
@@ -166,8 +257,10 @@ def summarise(scenario, mode, trace, log_path=None):
     if chain is None:
         raise RuntimeError(f"{scenario.source}: the runtime's chain report "
                            "(SR_CHAIN_REPORT) never arrived")
+    without_model = _without_model(chain, trace.events, mode)
     actions = [_action_json(ev, chain.actions[ev.action_index], mode,
-                            reports.get(ev.action_index)) for ev in trace.events]
+                            reports.get(ev.action_index), without_model[ev.action_index])
+               for ev in trace.events]
     final = final_world(trace)   # the world at the chain's last tick
     goal_error = math.hypot(final.ball_x - scenario.goal.x, final.ball_y - scenario.goal.y) \
         if final is not None else None
@@ -198,6 +291,7 @@ def summarise(scenario, mode, trace, log_path=None):
         sum(a["refinement"]["wall_time"] for a in actions),
         "refinement_evaluations": None if mode == "default" else
         sum(a["refinement"]["evaluations"] for a in actions),
+        "refinement_summary": refinement_summary(actions, mode),
         "wall_time": trace.wall_time,
         "log": None if log_path is None else str(log_path),
     }
