@@ -56,7 +56,7 @@ def test_refined_text_says_refinement_ran():
     assert r.returncode == 0, r.stderr + r.stdout
     lines = r.stdout.splitlines()
     assert lines[1].startswith("  refinement (refined, action 0): ran and chose: 2 free "
-                               "values, predicted "), lines
+                               "values (predicted "), lines
     assert lines[3].startswith("  refinement (refined, action 1): ran, nothing free: "), lines
     assert lines[-1] == ("refinement ran at 2 of 2 actions (refined mode): ran and chose at "
                          "action 0; ran, nothing free at action 1")

@@ -79,8 +79,11 @@ def test_no_model_without_a_known_culprit_takes_the_runtimes_words():
 def test_ran_and_chose_ran_nothing_free_and_the_deadline_are_told_apart():
     res = _summary("refined", [2, 3], [3.0, 5.0], [(0, 2, True), (0, 0, False)])
     a, d = (x["refinement"] for x in res["actions"])
-    assert a["outcome"] == "ran_and_chose" and "the deadline ended it" in a["reason"]
-    assert a["reason"].startswith("2 free values, predicted 9.00 s at the start, 8.50 s")
+    assert a["outcome"] == "ran_and_chose"
+    assert a["reason"] == "2 free values; the deadline, not the evaluation budget, ended it"
+    assert episode.refinement_words(a) == (
+        "ran and chose: 2 free values; the deadline, not the evaluation budget, ended it "
+        "(predicted 9.00 s at the start, 8.50 s as chosen, 3000 evaluations)")
     assert d["outcome"] == "ran_nothing_free"
     assert episode.refinement_words(d).startswith("ran, nothing free: ")
     assert res["refinement_summary"] == \

@@ -121,10 +121,9 @@ def _refinement_reason(outcome, rep, without_model):
     if outcome == "ran_nothing_free":
         return "every value it would choose is bound or measured at the action's start"
     if outcome == "ran_and_chose":
-        return (f"{rep.n_vars} free value{'s' if rep.n_vars != 1 else ''}, predicted "
-                f"{rep.cost_start:.2f} s at the start, {rep.cost:.2f} s as chosen "
-                f"({rep.evals} evaluations, {rep.wall_us * 1e-3:.2f} ms"
-                f"{'; the deadline ended it' if rep.deadline_hit else ''})")
+        deadline = "; the deadline, not the evaluation budget, ended it"
+        return f"{rep.n_vars} free value{'s' if rep.n_vars != 1 else ''}" \
+            f"{deadline if rep.deadline_hit else ''}"
     if status_name(rep.status) == "SR_E_NO_MODEL" and without_model:
         return f"no model of {' or '.join(without_model)} is linked into the runtime"
     return status_text(rep.status).partition(": ")[2]
@@ -152,6 +151,43 @@ def _refinement_json(rep, mode, without_model=()):
         "predicted_at_start": rep.cost_start if rep.n_vars else None,
         "predicted_chosen": rep.cost if rep.n_vars else None,
     }
+
+
+def refinement_words(ref):
+    """One action's refinement in words: "did not run: SR_E_NO_MODEL: no model of ...",
+    "ran and chose: 2 free values (predicted 8.75 s at the start, 8.07 s as chosen)"."""
+    status = f"{ref['status']}: " if ref["outcome"] == "did_not_run" else ""
+    cost = "" if ref["predicted_chosen"] is None else \
+        f" (predicted {ref['predicted_at_start']:.2f} s at the start, " \
+        f"{ref['predicted_chosen']:.2f} s as chosen, {ref['evaluations']} evaluations)"
+    return f"{OUTCOME_WORDS[ref['outcome']]}: {status}{ref['reason']}{cost}"
+
+
+def refinement_summary(actions, mode):
+    """The episode's refinement in one line; None in default mode. When no action's
+    refinement ran: "refinement did not run (refined mode): SR_E_... at actions ...: why"."""
+    if mode == "default":
+        return None
+    if not actions:
+        return f"refinement did not run ({mode} mode): no action started"
+    groups = {}   # (outcome, status, reason) -> action indices
+    for a in actions:
+        r = a["refinement"]
+        key = (r["outcome"], r["status"] if r["outcome"] == "did_not_run" else None,
+               r["reason"] if r["outcome"] in ("did_not_run", "no_report") else None)
+        groups.setdefault(key, []).append(a["index"])
+    ran = sum(len(i) for (o, _, _), i in groups.items() if o.startswith("ran_"))
+    parts = []
+    for (outcome, status, reason), idx in groups.items():
+        where = f"action{'s' if len(idx) > 1 else ''} {', '.join(map(str, idx))}"
+        if outcome == "did_not_run" and not ran:
+            parts.append(f"{status} at {where}: {reason}")
+        else:
+            why = "".join(f": {x}" for x in (status, reason) if x)
+            parts.append(f"{OUTCOME_WORDS[outcome]} at {where}{why}")
+    head = f"refinement ran at {ran} of {len(actions)} actions" if ran else \
+        "refinement did not run"
+    return f"{head} ({mode} mode): " + "; ".join(parts)
 
 
 def _without_model(chain, events, mode):
@@ -193,39 +229,6 @@ def _action_json(ev, chain_action, mode, rep=None, without_model=()):
         "status": status_name(ev.status),
         "status_text": status_text(ev.status),
     }
-
-
-def refinement_words(ref):
-    """One action's refinement in words: "did not run: SR_E_NO_MODEL: no model of ..."."""
-    status = f"{ref['status']}: " if ref["outcome"] == "did_not_run" else ""
-    return f"{OUTCOME_WORDS[ref['outcome']]}: {status}{ref['reason']}"
-
-
-def refinement_summary(actions, mode):
-    """The episode's refinement in one line; None in default mode. When no action's
-    refinement ran: "refinement did not run (refined mode): SR_E_... at actions ...: why"."""
-    if mode == "default":
-        return None
-    if not actions:
-        return f"refinement did not run ({mode} mode): no action started"
-    groups = {}   # (outcome, status, reason) -> action indices
-    for a in actions:
-        r = a["refinement"]
-        key = (r["outcome"], r["status"] if r["outcome"] == "did_not_run" else None,
-               r["reason"] if r["outcome"] in ("did_not_run", "no_report") else None)
-        groups.setdefault(key, []).append(a["index"])
-    ran = sum(len(i) for (o, _, _), i in groups.items() if o.startswith("ran_"))
-    parts = []
-    for (outcome, status, reason), idx in groups.items():
-        where = f"action{'s' if len(idx) > 1 else ''} {', '.join(map(str, idx))}"
-        if outcome == "did_not_run" and not ran:
-            parts.append(f"{status} at {where}: {reason}")
-        else:
-            why = "".join(f": {x}" for x in (status, reason) if x)
-            parts.append(f"{OUTCOME_WORDS[outcome]} at {where}{why}")
-    head = f"refinement ran at {ran} of {len(actions)} actions" if ran else \
-        "refinement did not run"
-    return f"{head} ({mode} mode): " + "; ".join(parts)
 
 
 def _unique_free(actions):
