@@ -90,7 +90,7 @@ all: lcm runtime sim shim
 # ---- the two commands of the README -------------------------------------------------------
 .PHONY: demo test
 demo: all
-	@$(VENV)/bin/seamless demo
+	@$(VENV)/bin/seamless demo --robot roller --robot guide
 
 test: all test-runtime test-fuzz test-refine test-sim test-models check-models check-bindings \
       test-shim test-layers test-python

@@ -1,9 +1,10 @@
 """Trained action models -> plain C tables for the runtime.
 
-Each model becomes runtime/models/sr_model_<action>.{c,h}: `static const` node, coefficient
-and domain tables sized by generated macros, read by the one evaluator in
-runtime/src/model/model.c. An index, sr_models.{c,h}, lists them for
-sr_model_registry_init. The output is a pure function of the models (emit.py): exact
+Each model becomes runtime/models/sr_model_<action>.{c,h} (sr_model_<robot>_<action> for a
+model of one soccer robot): `static const` node, coefficient and domain tables sized by
+generated macros, read by the one evaluator in runtime/src/model/model.c. An index,
+sr_models.{c,h}, lists them for sr_model_registry_init: all of them, and one list per
+soccer robot (its models and those of no robot), so a program links one robot's alone. The output is a pure function of the models (emit.py): exact
 hex-float literals with the shortest round-trip decimal beside them in a comment for the
 reader; models in the order of their action type; the banner names the generator version,
 the sha256 of the training rows and of the options, and how to regenerate; every file checks
@@ -11,13 +12,14 @@ SR_MODEL_ABI, so tables generated for another layout stop the build.
 
 A model is any object with the attributes of the toolchain's ActionModel: action (name,
 type, c_name, transform with name, kind and features), tree (the fitted model tree), n,
-n_test, test_mae, source, data_sha256, options_sha256, options_json.
+n_test, test_mae, source, data_sha256, options_sha256, options_json, and robot (a soccer
+robot's name, or None).
 """
 from . import emit
 from .emit import c_double
 
 GENERATOR_VERSION = 1
-MODEL_ABI = 1  # = SR_MODEL_ABI in runtime/include/sr/model.h (a test checks it)
+MODEL_ABI = 2  # = SR_MODEL_ABI in runtime/include/sr/model.h (a test checks it)
 REGENERATE = "make models"
 GENERATOR = emit.Generator("seamless_codegen.models", GENERATOR_VERSION, REGENERATE,
                            "SR_MODEL_ABI", "model ABI")
@@ -27,8 +29,10 @@ PATTERNS = ("sr_model_*.[ch]", INDEX + ".[ch]")
 
 def _model_banner(m, filename, abi):
     t = m.tree
+    robot = getattr(m, "robot", None)
+    of = f" on the {robot} robot" if robot else ""
     return GENERATOR.banner(filename, f"the action model of {m.action.name} (action type "
-                             f"{m.action.type}), a model tree.", [
+                             f"{m.action.type}){of}, a model tree.", [
         f"data: {m.source}",
         f"  {m.n} rows, sha256 {m.data_sha256}",
         f"options: sha256 {m.options_sha256}",
@@ -40,10 +44,22 @@ def _model_banner(m, filename, abi):
     ], abi)
 
 
-def model_files(m, abi=MODEL_ABI):
-    """{filename: text} of one ActionModel. abi is for the test of the ABI lock only."""
+def symbol(m):
+    """The C name of a model's table (and the stem of its files): its robot's, if any."""
+    robot = getattr(m, "robot", None)
+    return f"sr_model_{robot}_{m.action.c_name}" if robot else f"sr_model_{m.action.c_name}"
+
+
+def model_files(m, robots=None, abi=MODEL_ABI):
+    """{filename: text} of one ActionModel. robots: {name: sr_robot_id} of the soccer robots
+    (needed for a model of one). abi is for the test of the ABI lock only."""
     t = m.tree
-    base = f"sr_model_{m.action.c_name}"
+    base = symbol(m)
+    robot = getattr(m, "robot", None)
+    if robot and robot not in (robots or {}):
+        raise ValueError(f"{m.action.name}: unknown robot {robot!r} (robots: "
+                         f"{sorted(robots or {})})")
+    robot_id = robots[robot] if robot else 0
     macro = base.upper()
     names = m.action.transform.features
     nf = len(names)
@@ -91,6 +107,7 @@ def model_files(m, abi=MODEL_ABI):
     c += ["", f"const sr_model_t {base} = {{",
           f"    .abi = {abi},",
           f"    .action_type = {macro}_ACTION_TYPE,",
+          f"    .robot = {robot_id},{f' /* {robot} */' if robot else ''}",
           f'    .action_name = "{m.action.name}",',
           f"    .transform = {m.action.transform.kind}, /* {m.action.transform.name} */",
           f"    .n_features = {macro}_N_FEATURES,",
@@ -104,38 +121,51 @@ def model_files(m, abi=MODEL_ABI):
     return {base + ".h": "\n".join(h), base + ".c": "\n".join(c)}
 
 
-def index_files(models, abi=MODEL_ABI):
-    """{filename: text} of the list of all models, for sr_model_registry_init."""
-    models = sorted(models, key=lambda m: m.action.type)
-    types = [m.action.type for m in models]
-    if len(set(types)) != len(types):
-        raise ValueError(f"two models for one action type: {types}")
-    bases = [f"sr_model_{m.action.c_name}" for m in models]
-    listing = [f"{m.action.name} (type {m.action.type}): data sha256 {m.data_sha256}"
-               for m in models] or ["no models: no action has been trained yet"]
+def index_files(models, robots=None, abi=MODEL_ABI):
+    """{filename: text} of the lists of models, for sr_model_registry_init: every model
+    (sr_models_all), and per robot of robots ({name: id}) its own and those of no robot
+    (sr_models_<robot>)."""
+    models = sorted(models, key=lambda m: (m.action.type, getattr(m, "robot", None) or ""))
+    keys = [(m.action.type, getattr(m, "robot", None)) for m in models]
+    if len(set(keys)) != len(keys):
+        raise ValueError(f"two models for one action type: {keys}")
+    bases = [symbol(m) for m in models]
+    lists = {"all": (bases, "SR_MODELS_COUNT",
+                     "Every model, in the order of their action type, then a NULL.")}
+    for robot in robots or {}:
+        own = [symbol(m) for m in models if getattr(m, "robot", None) in (None, robot)]
+        lists[robot] = (own, f"SR_MODELS_{robot.upper()}_COUNT",
+                        f"The {robot} robot's models and those of no robot, then a NULL.")
+    listing = [f"{m.action.name} (type {m.action.type})"
+               f"{' on ' + m.robot if getattr(m, 'robot', None) else ''}: data sha256 "
+               f"{m.data_sha256}" for m in models] or \
+        ["no models: no action has been trained yet"]
     h = [GENERATOR.banner(INDEX + ".h", "every generated action model, for sr_model_registry_init.",
                  listing, abi),
          "#ifndef SR_MODELS_H", "#define SR_MODELS_H", "", '#include "sr/model.h"', "",
          GENERATOR.abi_check(INDEX + ".h", abi),
          "#ifdef __cplusplus", 'extern "C" {', "#endif", "",
-         f"#define SR_MODELS_COUNT {len(models)}", "",
-         "/* In the order of their action type, then a NULL. */",
-         "extern const sr_model_t *const sr_models_all[SR_MODELS_COUNT + 1];", "",
+         *[f"#define {count} {len(b)}" for b, count, _ in lists.values()], "",
+         *[line for name, (_, count, what) in lists.items() for line in
+           (f"/* {what} */", f"extern const sr_model_t *const sr_models_{name}[{count} + 1];")],
+         "",
          "#ifdef __cplusplus", "}", "#endif", "#endif /* SR_MODELS_H */", ""]
     c = [GENERATOR.banner(INDEX + ".c", "every generated action model, for sr_model_registry_init.",
                  listing, abi),
          f'#include "{INDEX}.h"', *[f'#include "{b}.h"' for b in bases], "",
          GENERATOR.abi_check(INDEX + ".c", abi),
-         "const sr_model_t *const sr_models_all[SR_MODELS_COUNT + 1] = {",
-         *[f"    &{b}," for b in bases], "    0,", "};", ""]
+         *[line for name, (b, count, _) in lists.items() for line in
+           (f"const sr_model_t *const sr_models_{name}[{count} + 1] = {{",
+            *[f"    &{x}," for x in b], "    0,", "};", "")]]
     return {INDEX + ".h": "\n".join(h), INDEX + ".c": "\n".join(c)}
 
 
-def generate(models, abi=MODEL_ABI):
-    """Every file for a set of models, {filename: text}, in sorted order."""
-    files = index_files(models, abi)
+def generate(models, robots=None, abi=MODEL_ABI):
+    """Every file for a set of models, {filename: text}, in sorted order. robots: {name:
+    sr_robot_id} of the soccer robots, a list each (None: sr_models_all alone)."""
+    files = index_files(models, robots, abi)
     for m in models:
-        files.update(model_files(m, abi))
+        files.update(model_files(m, robots, abi))
     return dict(sorted(files.items()))
 
 

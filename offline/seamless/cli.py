@@ -7,6 +7,9 @@ import sys
 from pathlib import Path
 
 from seamless.domain.scenario import ScenarioError
+from seamless.domain.soccer import DEFAULT_ROBOT, ROBOTS
+
+ROBOT_NAMES = list(ROBOTS)
 from seamless.run import netns
 
 INT64_MAX = 2**63 - 1   # sr_runtime's --refine-evals, --refine-deadline-us: int64 counts >= 1
@@ -44,14 +47,14 @@ def _cmd_episode(args):
     from seamless.domain import scenario
     from seamless.run import episode
     from seamless.run.session import Session
-    sc = scenario.load(args.scenario)      # validate before any process starts
+    sc = scenario.load(args.scenario, robot=args.robot)  # validated before any process starts
     again = netns.reexec_inside()
     if again is not None:
         return again
     log = Path(args.log) if args.log else None
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)
-    with Session(runtime_args=episode.runtime_args(sc)) as session:
+    with Session(runtime_args=episode.runtime_args(sc), robot=sc.robot_type) as session:
         result = episode.run(session, sc, mode=args.mode, log_path=log)
     if args.json:
         print(json.dumps(result, indent=2))
@@ -75,7 +78,7 @@ def _cmd_demo(args):
     again = netns.reexec_inside()
     if again is not None:
         return again
-    return demo.run(args.scenarios, json_out=args.json)
+    return demo.run(args.scenarios, json_out=args.json, robots=args.robot)
 
 
 def _cmd_faults(args):
@@ -95,7 +98,7 @@ def _cmd_babble(args):
             return again
     s = babble.run(args.action, args.n, args.seed, args.out, jobs=args.jobs,
                    until_stable=args.until_stable, progress=not args.json,
-                   external_url=args.external)
+                   external_url=args.external, robot=args.robot)
     curve_png = Path(args.curve) if args.curve else Path(args.out).with_suffix(".curve.png")
     if s["learning_curve"]:
         babble.plot_curve(s["learning_curve"], args.action, curve_png)
@@ -104,7 +107,7 @@ def _cmd_babble(args):
         print(json.dumps(s, indent=2))
     else:
         print(f"{s['episodes']} episodes in {s['wall_time_s']:.1f} s wall ({s['jobs']} "
-              f"simulators), {s['rows']} {args.action} rows, {s['failed']} failed"
+              f"simulators), {s['rows']} {args.robot} {args.action} rows, {s['failed']} failed"
               f"{', stopped early: the test error stabilised' if s['stopped_early'] else ''}")
         print("learning curve (n, test MAE):")
         for n, mae in s["learning_curve"]:
@@ -126,8 +129,8 @@ def _cmd_babble_all(args):
     again = netns.reexec_inside()
     if again is not None:
         return again
-    for s in models.babble_all(jobs=args.jobs, only=args.action):
-        print(f"{s['action']}: {s['episodes']} episodes in {s['wall_time_s']:.1f} s wall "
+    for s in models.babble_all(jobs=args.jobs, only=args.action, robot=args.robot):
+        print(f"{s.get('robot') or s['domain']} {s['action']}: {s['episodes']} episodes in {s['wall_time_s']:.1f} s wall "
               f"({s['jobs']} simulators), {s['rows']} rows, {s['failed']} failed -> {s['log']}")
     return 0
 
@@ -135,6 +138,9 @@ def _cmd_babble_all(args):
 def _cmd_train(args):
     from seamless.learn import models
     figures, reports, stale = models.train_all(check=args.check, planned=args.planned)
+    if args.robot:       # every model is trained (the generated C holds them all); shown: one
+        figures = [f for f in figures if f.get("robot") == args.robot]
+        reports = {k: v for k, v in reports.items() if k.startswith(args.robot + "_")}
     for action, report in reports.items():
         for line in report.lines():
             print(f"{action}: {line}", file=sys.stderr)
@@ -152,9 +158,10 @@ def _cmd_train(args):
 
 def _cmd_models(args):
     from seamless.learn import models
-    figures = models.manifest()
+    figures = [f for f in models.manifest()
+               if args.robot is None or f.get("robot") == args.robot]
     if args.json:
-        print(json.dumps([{k: f[k] for k in ("action", "n", "gathering_wall_time_s",
+        print(json.dumps([{k: f.get(k) for k in ("robot", "action", "n", "gathering_wall_time_s",
                                             "test_mae_s", "leaves")} for f in figures],
                          indent=2))
     else:
@@ -199,7 +206,7 @@ def _cmd_experiment(args):
         oracle=args.oracle, profile=args.profile, jobs=args.jobs,
         figures=not args.no_figures, figure_episode=args.figure_episode,
         oracle_angles=args.oracle_angles, oracle_speeds=speeds,
-        oracle_rounds=args.oracle_rounds, sensor_noise=args.sensor_noise,
+        oracle_rounds=args.oracle_rounds, sensor_noise=args.sensor_noise, robot=args.robot,
         refine_evals=args.refine_evals, refine_deadline_us=args.refine_deadline_us,
         progress=None if args.json else (lambda m: print(m, file=sys.stderr, flush=True)))
     if args.json:
@@ -338,11 +345,16 @@ def _parser():
                    "(each action for itself), refined (for the whole chain)")
     e.add_argument("--json", action="store_true", help="print the episode as JSON")
     e.add_argument("--log", help="write the execution events to this LCM log file")
+    e.add_argument("--robot", choices=ROBOT_NAMES, help="play the scenario with this robot "
+                   "(default: the file's robot_type, else roller)")
     e.set_defaults(func=_cmd_episode)
 
     d = verbs.add_parser("demo", help="run the shipped soccer scenarios and print a table")
     d.add_argument("scenarios", nargs="*", help="scenario files (default: scenarios/soccer)")
     d.add_argument("--json", action="store_true", help="print the results as JSON")
+    d.add_argument("--robot", choices=ROBOT_NAMES, action="append",
+                   help="play every scenario with this robot (repeatable: with each in turn; "
+                   "default: each file's robot_type)")
     d.set_defaults(func=_cmd_demo)
 
     fl = verbs.add_parser("faults", help="the fault table: episodes under lost and delayed "
@@ -369,6 +381,8 @@ def _parser():
                    help="stop once the test MAE of a model trained on the data stabilises")
     b.add_argument("--curve", help="PNG of the learning curve (default: next to --out)")
     b.add_argument("--json", action="store_true", help="print the summary as JSON")
+    b.add_argument("--robot", choices=ROBOT_NAMES, default=DEFAULT_ROBOT,
+                   help=f"the soccer robot babbled (default {DEFAULT_ROBOT})")
     b.set_defaults(func=_cmd_babble)
 
     ba = verbs.add_parser("babble-all", help="babble every shipped model's action into "
@@ -377,6 +391,8 @@ def _parser():
                     help="parallel simulator instances, >= 1 (default: cores)")
     ba.add_argument("--action", action="append", help="only this action (repeatable; the "
                     "other logs stay as they are)")
+    ba.add_argument("--robot", choices=ROBOT_NAMES, help="only this robot's soccer models "
+                    "(the arm's and the other robot's logs stay as they are)")
     ba.set_defaults(func=_cmd_babble_all)
 
     t = verbs.add_parser("train", help="train the shipped models from their logs and "
@@ -388,10 +404,13 @@ def _parser():
                    "the cross-validated choice: more accurate models, predictions about 20 "
                    "times slower; not the shipped models (docs/refinement.md)")
     t.add_argument("--json", action="store_true")
+    t.add_argument("--robot", choices=ROBOT_NAMES, help="show only this robot's models (all "
+                   "are trained: the generated C holds every robot's)")
     t.set_defaults(func=_cmd_train)
 
     m = verbs.add_parser("models", help="the shipped models' figures, beside the paper's")
     m.add_argument("--json", action="store_true")
+    m.add_argument("--robot", choices=ROBOT_NAMES, help="only this robot's models")
     m.set_defaults(func=_cmd_models)
 
     pl = verbs.add_parser("plan", help="plan a PDDL problem: the abstract plan, its causal "
@@ -451,6 +470,8 @@ def _parser():
                    "median improvement)")
     x.add_argument("--no-figures", action="store_true", help="skip the figures")
     x.add_argument("--json", action="store_true", help="print the results as JSON")
+    x.add_argument("--robot", choices=ROBOT_NAMES, default=DEFAULT_ROBOT,
+                   help=f"soccer: the robot (default {DEFAULT_ROBOT}; guide: the paper's)")
     x.set_defaults(func=_cmd_experiment)
 
     sk = verbs.add_parser("soak", help="many lock-step soccer episodes in all three modes "

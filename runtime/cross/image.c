@@ -1,19 +1,20 @@
 /* The Cortex-M4 image of `make cross`: the runtime core as a robot controller would link
- * it, with one executor (its refiner workspace included) in static memory, the soccer
- * robot's models (a robot links the models of its own actions, not the arm's), and a
+ * it, with one executor (its refiner workspace included) in static memory, one soccer
+ * robot's models (a robot links the models of its own actions, not the arm's nor the
+ * other robot's: here the roller robot's), and a
  * refined soccer chain stepped on a fixed state. It is never run: it exists
  * so that the linker keeps exactly what a deployment keeps, and its sizes are the figures
  * (runtime/cross/cross.mk). */
 #include <stddef.h>
 
 #include "sr/sr.h"
-#include "sr_model_approach_ball.h"
-#include "sr_model_dribble_ball.h"
+#include "sr_model_roller_approach_ball.h"
+#include "sr_model_roller_dribble_ball.h"
 
 #define PI 3.14159265358979323846
 
-static const sr_model_t *const soccer_models[] = {&sr_model_approach_ball,
-                                                   &sr_model_dribble_ball};
+static const sr_model_t *const soccer_models[] = {&sr_model_roller_approach_ball,
+                                                   &sr_model_roller_dribble_ball};
 
 static sr_exec_t exec;
 static sr_model_registry_t models;

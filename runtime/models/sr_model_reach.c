@@ -1,7 +1,7 @@
 /* sr_model_reach.c: the action model of reach (action type 4), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless_codegen.models 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 2
  * data: arm_reach.lcmlog
  *   1101 rows, sha256 480909784400d1e2bca7014ceaef8fb07db58d851fd5c6d74a114da95b228b4e
  * options: sha256 f0d846aa561ca30ce7bfe6147ee85a36b2e99461eb8828366430414e63154d21
@@ -11,8 +11,8 @@
 
 #include "sr_model_reach.h"
 
-#if SR_MODEL_ABI != 1
-#error "model ABI mismatch: regenerate with make models (sr_model_reach.c was generated for model ABI 1)"
+#if SR_MODEL_ABI != 2
+#error "model ABI mismatch: regenerate with make models (sr_model_reach.c was generated for model ABI 2)"
 #endif
 
 /* { feature, left, right, leaf, threshold }: left when x[feature] <= threshold */
@@ -118,8 +118,9 @@ static const double x_max[SR_MODEL_REACH_N_FEATURES] = {
 };
 
 const sr_model_t sr_model_reach = {
-    .abi = 1,
+    .abi = 2,
     .action_type = SR_MODEL_REACH_ACTION_TYPE,
+    .robot = 0,
     .action_name = "reach",
     .transform = 4, /* reach */
     .n_features = SR_MODEL_REACH_N_FEATURES,

@@ -1,7 +1,7 @@
 /* sr_model_reach.h: the action model of reach (action type 4), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless_codegen.models 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 2
  * data: arm_reach.lcmlog
  *   1101 rows, sha256 480909784400d1e2bca7014ceaef8fb07db58d851fd5c6d74a114da95b228b4e
  * options: sha256 f0d846aa561ca30ce7bfe6147ee85a36b2e99461eb8828366430414e63154d21
@@ -14,8 +14,8 @@
 
 #include "sr/model.h"
 
-#if SR_MODEL_ABI != 1
-#error "model ABI mismatch: regenerate with make models (sr_model_reach.h was generated for model ABI 1)"
+#if SR_MODEL_ABI != 2
+#error "model ABI mismatch: regenerate with make models (sr_model_reach.h was generated for model ABI 2)"
 #endif
 
 #ifdef __cplusplus

@@ -44,6 +44,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             srmsg_state_t m = {
                 .utime = utime, .tick = tick, .epoch = 1 + (r[1] & 3),
                 .domain = (int8_t)((r[3] & 7) == 7 ? r[3] >> 3 : SRMSG_STATE_T_DOMAIN_SOCCER),
+                .robot = (int8_t)((r[2] & 15) == 15 ? r[2] >> 4 : SRMSG_STATE_T_ROBOT_ROLLER),
                 .robot_x = (int8_t)r[4] * 0.02, .robot_y = (int8_t)r[5] * 0.02,
                 .robot_phi = (int8_t)r[6] * 0.025, .robot_v = (r[7] & 15) * 0.1,
                 .ball_x = 2.0 + (int8_t)r[7] * 0.01, .ball_y = 0.0,

@@ -41,7 +41,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fz_check(fz_send_arm_state(&m, k * 10000) == SR_OK);
 #else
         const srmsg_state_t m = {.utime = k * 10000, .tick = k, .epoch = epoch,
-                                 .domain = SRMSG_STATE_T_DOMAIN_SOCCER, .robot_x = 0.5,
+                                 .domain = SRMSG_STATE_T_DOMAIN_SOCCER,
+                                 .robot = SRMSG_STATE_T_ROBOT_ROLLER, .robot_x = 0.5,
                                  .robot_y = -0.25, .robot_phi = 0.3, .robot_v = 0.4,
                                  .ball_x = 2.0, .ball_y = 0.5};
         fz_check(fz_send_state(&m, k * 10000) == SR_OK);

@@ -78,7 +78,7 @@ static void fz_init(int32_t domain)
     if (!fz_ready) {
         fz_check(sr_plan_registry_init(&fz_bindings, sr_bindings_all, SR_BINDINGS_COUNT) ==
                  SR_OK);
-        fz_check(sr_model_registry_init(&fz_models, sr_models_all, SR_MODELS_COUNT) == SR_OK);
+        fz_check(sr_model_registry_init(&fz_models, sr_models_roller, SR_MODELS_ROLLER_COUNT) == SR_OK);
         fz_ready = true;
     }
     fz_check(sr_bridge_init_domain(&fz_bridge, domain, "", fz_publish, NULL, NULL, 0) == SR_OK);

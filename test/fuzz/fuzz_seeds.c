@@ -29,7 +29,8 @@ static void write_seed(const void *data, int n)
 static srmsg_state_t state(int64_t k, int32_t e)
 {
     return (srmsg_state_t){.utime = k * 10000, .tick = k, .epoch = e,
-                           .domain = SRMSG_STATE_T_DOMAIN_SOCCER, .robot_x = 0.5,
+                           .domain = SRMSG_STATE_T_DOMAIN_SOCCER,
+                           .robot = SRMSG_STATE_T_ROBOT_ROLLER, .robot_x = 0.5,
                            .robot_phi = 0.1, .ball_x = 2.0};
 }
 

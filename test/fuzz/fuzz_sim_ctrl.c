@@ -35,7 +35,8 @@ static int have_world;
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (!have_world) {
-        check(DOMAIN.init(&plant) == 0);
+        static const sim_plant_config cfg = {0};   /* soccer: the roller robot */
+        check(DOMAIN.init(&plant, &cfg) == 0);
         have_world = 1;
     }
     if (size > UINT32_MAX)

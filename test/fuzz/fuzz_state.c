@@ -1,7 +1,8 @@
 /* libFuzzer target: bytes from SR_STATE, as the soccer runtime takes them. Decoded by
  * sr_bridge_decode_state (a state that decodes has a soccer domain, a tick >= 0 and finite
- * fields), then handled by a bridge whose chain (approachBall, dribbleBall) waits for epoch
- * 1: a dropped state is counted and never answered, an accepted one answered once. */
+ * fields), then handled by a bridge of the roller robot whose chain (approachBall,
+ * dribbleBall) waits for epoch 1: a dropped state (of another robot too: SR_E_ROBOT) is
+ * counted and never answered, an accepted one answered once. */
 #include "fuzz_common.h"
 
 static sr_bridge_state_msg_t out;
@@ -22,8 +23,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_init(SR_BRIDGE_SOCCER);
     const int64_t cmds = fz_n_cmd, bad = fz_bridge.n_malformed;
     const sr_status hs = fz_handle_raw(fz_bridge.ch.state, data, size, 1000);
-    fz_check(hs == st);
-    fz_check(st == SR_OK ? fz_n_cmd == cmds + 1 && fz_bridge.n_malformed == bad
+    const sr_status expect =
+        st == SR_OK && out.robot != fz_bridge.cfg.soccer_robot ? SR_E_ROBOT : st;
+    fz_check(hs == expect);
+    fz_check(hs == SR_E_ROBOT ? fz_bridge.last_status == SR_E_ROBOT : 1);
+    fz_check(hs == SR_OK ? fz_n_cmd == cmds + 1 && fz_bridge.n_malformed == bad
                          : fz_n_cmd == cmds && fz_bridge.n_malformed == bad + 1);
     return 0;
 }

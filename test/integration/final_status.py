@@ -84,7 +84,7 @@ import tempfile
 from seamless import cli
 from seamless.domain import scenario as scenario_module
 
-scenario_module.ball_overlap = lambda robot, ball: None
+scenario_module.ball_overlap = lambda robot, ball, robot_type=None: None
 doc = json.loads((ROOT / "scenarios" / "soccer" / "straight_run.json").read_text())
 doc["ball"] = {"x": doc["robot"]["x"], "y": doc["robot"]["y"]}
 with tempfile.TemporaryDirectory() as tmp:

@@ -8,6 +8,7 @@ def state(tick, epoch, **over):
     sr = import_lcm_types()
     s = sr.state_t()
     s.tick, s.epoch, s.utime, s.domain = tick, epoch, tick * 10000, sr.state_t.DOMAIN_SOCCER
+    s.robot = sr.state_t.ROBOT_ROLLER
     s.robot_x, s.robot_y = 0.0, 1.0
     s.ball_x, s.ball_y = 3.0, 1.0
     for k, v in over.items():

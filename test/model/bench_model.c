@@ -112,8 +112,8 @@ static double bench_path_time(int32_t type)
 int main(void)
 {
     sr_model_registry_t reg;
-    if (SR_MODELS_COUNT < 1 ||
-        sr_model_registry_init(&reg, sr_models_all, SR_MODELS_COUNT) != SR_OK) {
+    if (SR_MODELS_ROLLER_COUNT < 1 ||
+        sr_model_registry_init(&reg, sr_models_roller, SR_MODELS_ROLLER_COUNT) != SR_OK) {
         fprintf(stderr, "bench_model: the shipped models do not validate\n");
         return 1;
     }
@@ -123,10 +123,10 @@ int main(void)
         const double hi[8] = {9.0, 6.0, 3.14, 1.5, 9.0, 6.0, 3.14, 0.5};
         for (int k = 0; k < 8; ++k)
             params[i][k] = model_test_uniform(&rng, lo[k], hi[k]);
-        if (sr_features_compute(sr_models_all[0]->transform, params[i], 8, feats[i]) != SR_OK)
+        if (sr_features_compute(sr_models_roller[0]->transform, params[i], 8, feats[i]) != SR_OK)
             return 1;
     }
-    const double dot = bench_dot5(sr_models_all[0]->coef);
+    const double dot = bench_dot5(sr_models_roller[0]->coef);
     printf("bench_model: %d rows, best of %d rounds of %ld calls, ns per call\n", ROWS, ROUNDS,
            CALLS);
     printf("  %-34s %8.1f ns\n", "baseline: 5-term dot product", dot);
@@ -136,8 +136,8 @@ int main(void)
     printf("  %-34s %8.1f ns  (%.1fx the dot product)\n", "features pose_to_pose (reference)",
            p2p, p2p / dot);
     int ok = 1;
-    for (int i = 0; i < SR_MODELS_COUNT; ++i) {
-        const sr_model_t *m = sr_models_all[i];
+    for (int i = 0; i < SR_MODELS_ROLLER_COUNT; ++i) {
+        const sr_model_t *m = sr_models_roller[i];
         char label[64];
         const double feat = bench_features(m->transform);
         const double t = bench_predict(&reg, m->action_type);

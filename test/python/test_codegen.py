@@ -254,3 +254,46 @@ def test_train_cli_writes_checks_and_removes_stale(tmp_path):
     text = (out / "sr_model_dribble_ball.c").read_text()
     (out / "sr_model_dribble_ball.c").write_text(text.replace("0x", "0X", 1))
     assert train.main(args + ["--check"]) == 1
+
+
+# ---- models of a robot ---------------------------------------------------------------------
+class _Registry(ctypes.Structure):       # sr_model_registry_t (test_limits checks its size)
+    _fields_ = [("by_type", ctypes.c_void_p * 16), ("n_models", ctypes.c_int32),
+                ("robot", ctypes.c_int32)]
+
+
+def test_robot_models_are_named_and_listed_per_robot(tmp_path, nav_models):
+    """A robot's model carries its id and its name; each robot's list holds its own models
+    and those of no robot; a registry of two robots' models is refused (SR_E_ROBOT)."""
+    import dataclasses
+    from seamless import native
+    from seamless.domain import soccer
+    (approach, _), (dribble, _) = nav_models
+    roller = [dataclasses.replace(m, robot="roller") for m in (approach, dribble)]
+    guide = [dataclasses.replace(m, robot="guide") for m in (approach, dribble)]
+    files = codegen.generate(roller, soccer.ROBOTS)
+    assert f".robot = {soccer.ROBOTS['roller']}," in files["sr_model_roller_dribble_ball.c"]
+    assert "#define SR_MODELS_ROLLER_COUNT 2" in files["sr_models.h"]
+    assert "#define SR_MODELS_GUIDE_COUNT 0" in files["sr_models.h"]
+    with pytest.raises(ValueError, match="unknown robot"):
+        codegen.generate([dataclasses.replace(dribble, robot="tank")], soccer.ROBOTS)
+
+    lib = compile_lib(tmp_path, codegen.generate(roller + guide, soccer.ROBOTS), "-O2",
+                      name="librobots.so")
+    lib.sr_model_registry_init.argtypes = [ctypes.POINTER(_Registry), ctypes.c_void_p,
+                                           ctypes.c_int32]
+
+    def init(models):
+        table = (ctypes.c_void_p * len(models))(
+            *(ctypes.addressof(ctypes.c_char.in_dll(lib, name)) for name in models))
+        reg = _Registry()
+        return native.status_name(lib.sr_model_registry_init(
+            ctypes.byref(reg), ctypes.addressof(table), len(models))), reg.robot
+
+    for robot, robot_id in soccer.ROBOTS.items():
+        table = (ctypes.c_void_p * 3).in_dll(lib, f"sr_models_{robot}")
+        assert table[0] and table[1] and table[2] is None      # its two models, then NULL
+        assert init([f"sr_model_{robot}_approach_ball", f"sr_model_{robot}_dribble_ball"]) \
+            == ("SR_OK", robot_id)
+    assert init(["sr_model_roller_approach_ball", "sr_model_guide_dribble_ball"])[0] == \
+        "SR_E_ROBOT"

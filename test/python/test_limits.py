@@ -1,6 +1,8 @@
 """Each Python copy of a fact the C runtime defines equals the runtime's own value
 (sr_limit through ctypes), and the enumerations the toolchain reads from the generated LCM
 classes are the runtime's."""
+import ctypes
+
 import pytest
 
 from seamless import native
@@ -31,6 +33,9 @@ COPIES = [
     ("model_max_types", predict.SR_MODEL_MAX_TYPES),
     ("model_leaf", modeltree.LEAF),
     ("model_nan_duration", train.NAN_DURATION),
+    ("model_registry_size", ctypes.sizeof(predict._Registry)),   # ctypes reads its fields
+    ("robot_roller", soccer.ROBOTS["roller"]),
+    ("robot_guide", soccer.ROBOTS["guide"]),
     ("features_max", features.FEATURES_MAX),
     ("control_period", session.CONTROL_PERIOD),
     ("control_period", synthetic.DT),

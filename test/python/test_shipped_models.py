@@ -7,6 +7,7 @@ import pytest
 
 from seamless.learn import execlog, models, train
 from seamless.paths import BUILD
+from seamless_codegen import models as codegen
 
 
 class Result(ctypes.Structure):
@@ -22,13 +23,14 @@ def runtime_lib():
     return lib
 
 
-@pytest.mark.parametrize("babbling", models.SHIPPED, ids=lambda b: b.action)
+@pytest.mark.parametrize("babbling", models.SHIPPED, ids=lambda b: b.name)
 def test_runtime_tables_equal_python_on_every_logged_row(runtime_lib, babbling):
     rows, _ = execlog.read([babbling.log], [babbling.action])
     params, durations = rows[babbling.action].arrays()
-    m = train.train_action(params, durations, babbling.action, source=babbling.log.name)
+    m = train.train_action(params, durations, babbling.action, source=babbling.log.name,
+                           robot=babbling.robot)
     want, want_mask = m.predict_params(params)
-    table = ctypes.addressof(ctypes.c_char.in_dll(runtime_lib, f"sr_model_{m.action.c_name}"))
+    table = ctypes.addressof(ctypes.c_char.in_dll(runtime_lib, codegen.symbol(m)))
     res = Result()
     got = np.empty(len(params))
     p = np.ascontiguousarray(params)

@@ -508,7 +508,7 @@ int main(int argc, char **argv)
     const char *out = argc > 1 ? argv[1] : "build/bench/refine.json";
     const double scale = argc > 2 ? atof(argv[2]) : 1.0;
     sr_model_registry_t reg;
-    if (sr_model_registry_init(&reg, sr_models_all, SR_MODELS_COUNT) != SR_OK) {
+    if (sr_model_registry_init(&reg, sr_models_roller, SR_MODELS_ROLLER_COUNT) != SR_OK) {
         fprintf(stderr, "bench_refine: the shipped models do not validate\n");
         return 1;
     }

@@ -74,7 +74,7 @@ static sr_refine_work_t work;
 static int setup_models(void **state)
 {
     (void)state;
-    return sr_model_registry_init(&registry, sr_models_all, SR_MODELS_COUNT) == SR_OK ? 0 : -1;
+    return sr_model_registry_init(&registry, sr_models_roller, SR_MODELS_ROLLER_COUNT) == SR_OK ? 0 : -1;
 }
 
 static sr_refine_opts_t opts_of(int32_t strategy, int64_t evals, uint64_t seed)

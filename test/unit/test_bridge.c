@@ -29,7 +29,8 @@ static int encode_state(const srmsg_state_t *m) { return srmsg_state_t_encode(bu
 static srmsg_state_t a_state(int64_t tick, int32_t epoch)
 {
     return (srmsg_state_t){.utime = 1000 + tick * 10000, .tick = tick, .epoch = epoch,
-                            .domain = 1, .robot_x = 0.5, .robot_phi = 0.1, .ball_x = 2};
+                            .domain = 1, .robot = SRMSG_STATE_T_ROBOT_ROLLER,
+                            .robot_x = 0.5, .robot_phi = 0.1, .ball_x = 2};
 }
 
 static void test_decode_state(void **state)
@@ -241,7 +242,7 @@ static void test_protocol(void **state)
     for (int64_t k = 0; k < 2000 && bridge.state != SRMSG_RUNTIME_STATUS_T_STATE_DONE; ++k) {
         wall += 10000;
         const srmsg_state_t s = {.utime = k * 10000, .tick = k, .epoch = 9, .domain = 1,
-                                  .robot_x = p.x, .robot_y = p.y, .robot_phi = p.phi,
+                                  .robot = SRMSG_STATE_T_ROBOT_ROLLER, .robot_x = p.x, .robot_y = p.y, .robot_phi = p.phi,
                                   .robot_v = p.v, .robot_omega = p.omega, .ball_x = p.ball_x,
                                   .ball_y = p.ball_y, .ball_held = p.held};
         const int before = sink.n_cmd;
@@ -521,7 +522,7 @@ static void test_decode_plan(void **state)
 static srmsg_state_t state_of(const plant_t *p, int64_t k, int32_t e)
 {
     return (srmsg_state_t){.utime = k * 10000, .tick = k, .epoch = e, .domain = 1,
-                            .robot_x = p->x, .robot_y = p->y, .robot_phi = p->phi,
+                            .robot = SRMSG_STATE_T_ROBOT_ROLLER, .robot_x = p->x, .robot_y = p->y, .robot_phi = p->phi,
                             .robot_v = p->v, .robot_omega = p->omega, .ball_x = p->ball_x,
                             .ball_y = p->ball_y, .ball_held = p->held};
 }

@@ -87,7 +87,7 @@ static void run(int32_t mode, bool with_models, episode_t *out)
 static int setup(void **state)
 {
     (void)state;
-    return sr_model_registry_init(&models, sr_models_all, SR_MODELS_COUNT) == SR_OK ? 0 : -1;
+    return sr_model_registry_init(&models, sr_models_roller, SR_MODELS_ROLLER_COUNT) == SR_OK ? 0 : -1;
 }
 
 static double total(const episode_t *e)
@@ -306,6 +306,29 @@ static void test_bad_options(void **state)
     assert_int_equal(sr_exec_set_models(&exec, &models, NULL, &clock), SR_OK);
 }
 
+/* An executor of one robot takes no other robot's models: they would mispredict silently. */
+static void test_models_of_another_robot(void **state)
+{
+    (void)state;
+    static sr_exec_t exec;
+    sr_config_t cfg;
+    assert_int_equal(sr_config_for_robot(&cfg, SR_ROBOT_GUIDE), SR_OK);
+    assert_int_equal(cfg.soccer_robot, SR_ROBOT_GUIDE);
+    assert_int_equal(sr_config_for_robot(&cfg, 99), SR_E_ROBOT);
+    assert_int_equal(sr_config_for_robot(&cfg, SR_ROBOT_GUIDE), SR_OK);
+    sr_clock_manual_t manual;
+    sr_clock_t clock;
+    sr_clock_init_manual(&clock, &manual, 0);
+    assert_int_equal(sr_exec_init(&exec, &cfg, &clock, NULL, NULL, NULL), SR_OK);
+    assert_int_equal(models.robot, SR_ROBOT_ROLLER);
+    assert_int_equal(sr_exec_set_models(&exec, &models, NULL, &clock), SR_E_ROBOT);
+    static sr_model_registry_t guide;
+    assert_int_equal(sr_model_registry_init(&guide, sr_models_guide, SR_MODELS_GUIDE_COUNT),
+                     SR_OK);
+    assert_int_equal(sr_exec_set_models(&exec, &guide, NULL, &clock), SR_OK);
+    assert_int_equal(sr_exec_set_models(&exec, NULL, NULL, &clock), SR_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -315,6 +338,7 @@ int main(void)
         cmocka_unit_test(test_replans_at_each_switch),
         cmocka_unit_test(test_no_models),
         cmocka_unit_test(test_bad_options),
+        cmocka_unit_test(test_models_of_another_robot),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }

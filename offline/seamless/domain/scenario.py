@@ -310,8 +310,9 @@ def parse(obj, source="<memory>"):
                     robot_type)
 
 
-def load(path):
-    """Read and validate a scenario file."""
+def load(path, robot=None):
+    """Read and validate a scenario file. robot: play it with this robot (soccer.ROBOTS)
+    instead of the file's robot_type, validated as if the file named it."""
     path = Path(path)
     try:
         raw = path.read_bytes()
@@ -330,4 +331,6 @@ def load(path):
     except RecursionError:
         raise ScenarioError(f"{path}: not JSON this loader can read: nested too deeply") \
             from None
+    if robot is not None and isinstance(obj, dict):
+        obj = dict(obj, robot_type=robot)
     return parse(obj, str(path))

@@ -57,8 +57,9 @@ class Episode:
     approach: tuple     # approachBall's arrival heading and speed (phig, vtrag)
 
 
-def draw(action, seed, index):
-    """The random parameterisation of episode `index` (independent of every other one)."""
+def draw(action, seed, index, robot=soccer.DEFAULT_ROBOT):
+    """The random parameterisation of episode `index` (independent of every other one); the
+    robot changes no draw, so both robots babble the same episodes."""
     rng = np.random.default_rng([seed, index])
     rx, ry = soccer.random_point(rng, AREA)
     phi = rng.uniform(-math.pi, math.pi)
@@ -77,7 +78,8 @@ def draw(action, seed, index):
         goal = Pose(bx, by, phig)      # unused by an approach-only chain
     sc = Scenario(name=f"babble-{action}-{seed}-{index}", domain="soccer",
                   seed=int(rng.integers(0, 2**31)), robot=Pose(rx, ry, phi, v0),
-                  ball=Pose(bx, by), goal=goal, max_time=EPISODE_MAX_TIME)
+                  ball=Pose(bx, by), goal=goal, max_time=EPISODE_MAX_TIME,
+                  robot_type=robot)
     return Episode(index, sc, (phig, vtrag))
 
 
@@ -102,7 +104,7 @@ def _episode(session, task):
     """One babbling episode in a pool worker: (encoded chain, encoded events, timed out)."""
     action, seed, index = task
     sr = session.sr
-    ep = draw(action, seed, index)
+    ep = draw(action, seed, index, session.robot)
     chain = chain_for(sr, action, ep)
     # seq from the episode, not the worker: the log is the same for any --jobs.
     trace = session.run(chain, reset_message(sr, ep.scenario), max_ticks(ep.scenario),
@@ -140,10 +142,11 @@ def plot_curve(curve, action, path):
 
 
 def run(action, n, seed, out, jobs=None, until_stable=False, progress=True,
-        external_url=None):
+        external_url=None, robot=soccer.DEFAULT_ROBOT):
     """Babble `n` episodes (fewer with until_stable) and write them to the LCM log `out`.
     external_url: babble a robot (its runtime and plant already running there) instead of
     simulators started here; the reset message is then the robot's to honour.
+    robot: the soccer robot babbled (soccer.ROBOTS).
 
     Returns a summary dict: episodes, events per action, failures, wall time, curve."""
     from tqdm import tqdm
@@ -152,7 +155,8 @@ def run(action, n, seed, out, jobs=None, until_stable=False, progress=True,
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
-    pool = Pool(_episode, jobs, {"record_states": False}, external_url=external_url,
+    pool = Pool(_episode, jobs, {"record_states": False, "robot": robot},
+                external_url=external_url,
                 what="babbling workers")
     done, next_to_write = {}, 0
     rows, curve, failures = [], [], 0
@@ -204,7 +208,7 @@ def run(action, n, seed, out, jobs=None, until_stable=False, progress=True,
         # The learning curve of the whole log, at the batch sizes (the paper's criterion).
         sizes = list(range(STABLE_MIN, len(rows), BATCH)) + [len(rows)]
         curve = [(k, _learning_point(action, rows[:k])) for k in sizes]
-    return {"action": action, "episodes": next_to_write, "rows": len(rows),
+    return {"action": action, "robot": robot, "episodes": next_to_write, "rows": len(rows),
             "failed": failures, "events": counts, "wall_time_s": wall, "jobs": jobs,
             "log": str(out), "learning_curve": curve,
             "stopped_early": until_stable and next_to_write < n}

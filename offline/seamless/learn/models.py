@@ -10,6 +10,7 @@ in runtime/models/, and runtime/models/models.json lists each model's figures (T
 import json
 from dataclasses import dataclass
 
+from seamless.domain import soccer
 from seamless.paths import MODEL_DATA as DATA_DIR, MODEL_DIR, ROOT
 
 MANIFEST = MODEL_DIR / "models.json"
@@ -21,19 +22,25 @@ class Babbling:
     action: str
     n: int
     seed: int
+    robot: str = None       # soccer: the robot babbled (soccer.ROBOTS)
+
+    @property
+    def name(self):
+        """The model's name: its robot's (or the domain's) and its action's."""
+        return f"{self.robot or self.domain}_{self.action}"
 
     @property
     def log(self):
-        return DATA_DIR / f"{self.domain}_{self.action}.lcmlog"
+        return DATA_DIR / f"{self.name}.lcmlog"
 
     @property
     def summary(self):
-        return DATA_DIR / f"{self.domain}_{self.action}.json"
+        return DATA_DIR / f"{self.name}.json"
 
 
 SHIPPED = (
-    Babbling("soccer", "approachBall", 750, 1),
-    Babbling("soccer", "dribbleBall", 750, 2),
+    Babbling("soccer", "approachBall", 750, 1, robot="roller"),
+    Babbling("soccer", "dribbleBall", 750, 2, robot="roller"),
     Babbling("arm", "reach", 1100, 3),
 )
 
@@ -47,17 +54,19 @@ PAPER_TABLE_I = {
 }
 
 
-def babble_all(jobs=None, progress=True, only=None):
+def babble_all(jobs=None, progress=True, only=None, robot=None):
+    """Babble the shipped models' logs; only: these actions alone; robot: this robot's alone."""
     from seamless.learn import babble
     out = []
     for b in SHIPPED:
-        if only and b.action not in only:
+        if (only and b.action not in only) or (robot and b.robot != robot):
             continue
         if b.domain == "arm":
             s = babble.run_arm(b.n, b.seed, b.log, progress=progress)
         else:
-            s = babble.run(b.action, b.n, b.seed, b.log, jobs=jobs, progress=progress)
-        s.update({"domain": b.domain, "n_requested": b.n, "seed": b.seed,
+            s = babble.run(b.action, b.n, b.seed, b.log, jobs=jobs, progress=progress,
+                           robot=b.robot)
+        s.update({"domain": b.domain, "robot": b.robot, "n_requested": b.n, "seed": b.seed,
                   "log": b.log.relative_to(ROOT).as_posix()})
         b.summary.write_text(json.dumps(s, indent=2, sort_keys=True) + "\n")
         out.append(s)
@@ -81,7 +90,7 @@ def train_shipped(planned=False, only=None):
         spec = features.ACTIONS[b.action]
         m = train.train_action(params, durations,
                                features.with_planned(spec) if planned else spec,
-                               source=b.log.name)
+                               source=b.log.name, robot=b.robot)
         out.append((b, m, report, dict(rows[b.action].skipped)))
     return out
 
@@ -93,11 +102,11 @@ def train_all(check=False, planned=False):
     from seamless_codegen import models as codegen
     trained, figures, reports = [], [], {}
     for b, m, report, skipped in train_shipped(planned):
-        reports[b.action] = report
+        reports[b.name] = report
         trained.append(m)
         babbled = json.loads(b.summary.read_text()) if b.summary.exists() else {}
         figures.append({
-            "action": b.action, "domain": b.domain, "n": m.n,
+            "action": b.action, "domain": b.domain, "robot": b.robot, "n": m.n,
             "gathering_wall_time_s": babbled.get("wall_time_s"),
             "gathering_jobs": babbled.get("jobs"),
             "episodes": babbled.get("episodes"),
@@ -105,7 +114,7 @@ def train_all(check=False, planned=False):
             "skipped": skipped, "data_sha256": m.data_sha256,
             "log": b.log.relative_to(ROOT).as_posix(),
         })
-    files = codegen.generate(trained)
+    files = codegen.generate(trained, soccer.ROBOTS)
     manifest = json.dumps({"models": figures}, indent=2, sort_keys=True) + "\n"
     if check:
         stale = list(codegen.differing(files, MODEL_DIR))
@@ -125,13 +134,13 @@ def manifest():
 
 
 def table(figures):
-    head = (f"{'action':<14}{'n':>6}{'gathering':>12}{'test MAE':>10}{'leaves':>8}   "
-            f"paper (Pioneer I, simulated): n, gathering, MAE")
+    head = (f"{'robot':<8}{'action':<14}{'n':>6}{'gathering':>12}{'test MAE':>10}"
+            f"{'leaves':>8}   paper (Pioneer I, simulated): n, gathering, MAE")
     lines = [head, "-" * len(head)]
     for f in figures:
         p = PAPER_TABLE_I.get(f["action"], {})
         wall = f.get("gathering_wall_time_s")
-        lines.append(f"{f['action']:<14}{f['n']:>6}"
+        lines.append(f"{f.get('robot') or f['domain']:<8}{f['action']:<14}{f['n']:>6}"
                      f"{'-' if wall is None else f'{wall:.1f} s':>12}"
                      f"{f['test_mae_s']:>8.3f} s{f['leaves']:>8}   "
                      f"{p.get('n', '-')}, {p.get('gathering', '-')}, "

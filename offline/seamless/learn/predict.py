@@ -1,17 +1,19 @@
 """The runtime's action models, called from Python through ctypes.
 
-The predictions are the runtime's own: the compiled tables (runtime/models/, `sr_models_all`)
+The predictions are the runtime's own: the compiled tables (runtime/models/, one robot's
+`sr_models_<robot>`)
 registered with `sr_model_registry_init` and evaluated by `sr_model_predict` in
 build/runtime/libsr_runtime.so, features, clamping and all, so a plot of predicted durations
 shows exactly what the refiner minimises.
 
-    m = Models()
+    m = Models("roller")
     m.predict("approachBall", [x, y, phi, vtra, xg, yg, phig, vtrag])  # -> (duration, mask)
 """
 import ctypes
 import functools
 
 from seamless import native
+from seamless.domain import soccer
 
 # The runtime's capacities (sr/model.h, sr/actions.h; test_limits checks them).
 SR_MODEL_MAX_TYPES = 16
@@ -19,7 +21,8 @@ N_PARAMS = 8                     # an action's parameters at most
 
 
 class _Registry(ctypes.Structure):
-    _fields_ = [("by_type", ctypes.c_void_p * SR_MODEL_MAX_TYPES), ("n_models", ctypes.c_int32)]
+    _fields_ = [("by_type", ctypes.c_void_p * SR_MODEL_MAX_TYPES), ("n_models", ctypes.c_int32),
+                ("robot", ctypes.c_int32)]
 
 
 class _Result(ctypes.Structure):
@@ -40,11 +43,14 @@ def _lib():
 
 
 class Models:
-    """The registry of every shipped model (sr_models_all, NULL-terminated)."""
+    """The registry of one soccer robot's shipped models and those of no robot (the arm's):
+    sr_models_<robot>, NULL-terminated, as sr_runtime --robot registers them."""
 
-    def __init__(self):
+    def __init__(self, robot=soccer.DEFAULT_ROBOT):
+        soccer.robot_id(robot)       # a ValueError for an unknown robot
+        self.robot = robot
         lib = _lib()
-        table = (ctypes.c_void_p * (SR_MODEL_MAX_TYPES + 1)).in_dll(lib, "sr_models_all")
+        table = (ctypes.c_void_p * (SR_MODEL_MAX_TYPES + 1)).in_dll(lib, f"sr_models_{robot}")
         n = 0
         while n < SR_MODEL_MAX_TYPES and table[n]:
             n += 1

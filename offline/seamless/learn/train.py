@@ -63,6 +63,7 @@ class ActionModel:
     data_sha256: str
     options: dict              # learner parameters, split, transform: what made the tree
     source: str                # where the rows came from, for the generated banner
+    robot: str = None          # the soccer robot it was learned on (soccer.ROBOTS), or None
 
     @property
     def options_json(self):
@@ -105,12 +106,14 @@ def _check_rows(params, durations, action):
     return p, d
 
 
-def train_action(params, durations, action, source="arrays", search=SEARCH, **learner):
+def train_action(params, durations, action, source="arrays", search=SEARCH, robot=None,
+                 **learner):
     """Train the model of one action (an ActionSpec or its name) on rows of parameters and
     measured durations. learner: fixed ModelTreeRegressor parameters; search: parameters
     chosen by cross-validation on the training rows (None: no search). Returns an
     ActionModel with the test MAE of the 2/3-1/3 split and the tree refitted on all rows
-    with the chosen parameters."""
+    with the chosen parameters. robot: the soccer robot the rows are of (None: no robot's,
+    e.g. the arm or synthetic rows)."""
     action = features.ACTIONS[action] if isinstance(action, str) else action
     p, d = _check_rows(params, durations, action)
     tr, te = split(len(p))
@@ -142,7 +145,8 @@ def train_action(params, durations, action, source="arrays", search=SEARCH, **le
                    "cv": f"KFold({CV_FOLDS}) on the training rows", "cv_mae": cv_mae},
     }
     return ActionModel(action=action, tree=tree, n=len(x), test_mae=test_mae, n_test=len(te),
-                       data_sha256=data_sha256(p, d), options=options, source=source)
+                       data_sha256=data_sha256(p, d), options=options, source=source,
+                       robot=robot)
 
 
 def synthetic_models(n, seed):

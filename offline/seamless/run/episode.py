@@ -275,6 +275,7 @@ def summarise(scenario, mode, trace, log_path=None):
         "scenario": scenario.name,
         "file": scenario.source,
         "domain": scenario.domain,
+        "robot": scenario.robot_type,
         "mode": mode,
         "actions": actions,
         # One entry per free id, from the action that chose it (the next one starts from

@@ -234,16 +234,35 @@ class Session:
                 self.lc_state.subscribe(self.channel("SR_STATE"), self._on_state)
                 self._fds = [self.lc_state.fileno(), self.lc.fileno()]
         self._link_base = (0, 0)   # the counters of SR_SIM_STATUS and SR_RT_STATUS so far
-        if spawn and relay is not None:
-            self._start_relay(relay)
-        if spawn:
-            self._start("sim", SR_SIM_ARM if domain == "arm" else SR_SIM)
-            self._start("runtime", SR_RUNTIME)
-            self._wait(lambda: self._rt_status is not None and self._sim_status is not None,
-                       timeout=10.0, what="simulator and runtime to come up")
-        else:
-            self._wait(lambda: self._rt_status is not None, timeout=10.0,
-                       what=f"a runtime status on {self.channel('SR_RT_STATUS')} at {self.url}")
+        try:
+            if spawn and relay is not None:
+                self._start_relay(relay)
+            if spawn:
+                self._start("sim", SR_SIM_ARM if domain == "arm" else SR_SIM)
+                self._start("runtime", SR_RUNTIME)
+                self._wait(lambda: self._rt_status is not None and self._sim_status is not None,
+                           timeout=10.0, what="simulator and runtime to come up")
+            else:
+                self._wait(lambda: self._rt_status is not None, timeout=10.0,
+                           what=f"a runtime status on {self.channel('SR_RT_STATUS')} at "
+                           f"{self.url}")
+            self._check_robot()
+        except BaseException:
+            if spawn:           # what it started goes with it (a robot's plant stays)
+                self.close()
+            raise
+
+    def _check_robot(self):
+        """A runtime driving another robot would drop every state (SR_E_ROBOT): say so now."""
+        if self.domain != "soccer":
+            return
+        want = soccer.robot_id(self.robot)
+        got = self._rt_status.robot
+        if got != want:
+            names = {v: k for k, v in soccer.ROBOTS.items()}
+            raise SessionError(f"the runtime at {self.url} drives the "
+                               f"{names.get(got, f'unknown ({got})')} robot, not the "
+                               f"{self.robot} robot of this session (sr_runtime --robot)")
 
     # ---- plumbing ---------------------------------------------------------------------------
     def channel(self, name):
@@ -254,7 +273,7 @@ class Session:
         args = [str(exe), "--lcm", self.url, "--quiet"]
         if name == "runtime":
             args += self._runtime_args
-        elif self.domain == "soccer":
+        if self.domain == "soccer":
             args += ["--robot", self.robot]
         state_url = self._rt_state_url if name == "runtime" else self.state_url
         cmd_url = self.cmd_url if name == "runtime" else self._sim_cmd_url

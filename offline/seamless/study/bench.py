@@ -67,7 +67,7 @@ def round_trip_runtime(sr, n):
         while not status and time.monotonic() < end:
             lc.handle_timeout(20)
         s = sr.state_t()
-        s.domain = sr.state_t.DOMAIN_SOCCER
+        s.domain, s.robot = sr.state_t.DOMAIN_SOCCER, sr.state_t.ROBOT_ROLLER
         s.robot_x, s.robot_y, s.ball_x, s.ball_y = 0.0, 0.0, 3.0, 1.0
 
         def publish(tick):

@@ -13,23 +13,28 @@ from seamless.study.stats import paired_stats
 MODES = native.mode_names()   # default, greedy, refined
 
 
-def run(paths=None, json_out=False, modes=MODES):
+def run(paths=None, json_out=False, modes=MODES, robots=None):
+    """robots: play every scenario with each of these robots in turn (None: with each
+    file's robot_type)."""
     files = [Path(p) for p in paths] if paths else sorted((SCENARIOS / "soccer").glob("*.json"))
-    scenarios = [scenario.load(f) for f in files]
+    scenarios = [scenario.load(f, robot=r) for r in (robots or [None]) for f in files]
     out_dir = BUILD / "demo"
     out_dir.mkdir(parents=True, exist_ok=True)
     results = []
-    with Session() as session:
-        for sc in scenarios:
-            for mode in modes:
-                results.append(episode.run(session, sc, mode=mode,
-                                           log_path=out_dir / f"{sc.name}.{mode}.lcmlog"))
+    robots = list(dict.fromkeys(sc.robot_type for sc in scenarios))
+    for r in robots:     # one simulator and runtime per robot, one after the other
+        with Session(robot=r) as session:
+            for sc in (sc for sc in scenarios if sc.robot_type == r):
+                for mode in modes:
+                    results.append(episode.run(
+                        session, sc, mode=mode,
+                        log_path=out_dir / f"{sc.name}.{r}.{mode}.lcmlog"))
     if json_out:
         print(json.dumps(results, indent=2))
     else:
         print(table(results))
         print(summary(results))
-        print(f"\nexecution events logged in {out_dir}/<scenario>.<mode>.lcmlog")
+        print(f"\nexecution events logged in {out_dir}/<scenario>.<robot>.<mode>.lcmlog")
     return 0 if all(r["success"] for r in results) else 1
 
 
@@ -39,7 +44,7 @@ def table(results):
         for a in r["actions"]:
             if a["name"] not in names:
                 names.append(a["name"])
-    head = (f"{'scenario':<20}{'mode':<9}" + "".join(f"{n:>14}" for n in names) +
+    head = (f"{'scenario':<20}{'robot':<8}{'mode':<9}" + "".join(f"{n:>14}" for n in names) +
             f"{'total':>10}{'phig':>8}{'vtrag':>7}{'refine':>9}{'ball error':>12}  success")
     lines = [head, "-" * len(head)]
     for r in results:
@@ -51,7 +56,7 @@ def table(results):
         phig, vtrag = free.get("phig"), free.get("vtrag")
         wall = r["refinement_wall_time"]
         lines.append(
-            f"{r['scenario']:<20}{r['mode']:<9}{cells}{r['total_executed_duration']:>8.2f} s"
+            f"{r['scenario']:<20}{r.get('robot', '-'):<8}{r['mode']:<9}{cells}{r['total_executed_duration']:>8.2f} s"
             f"{'-' if phig is None else f'{phig:.2f}':>8}"
             f"{'-' if vtrag is None else f'{vtrag:.2f}':>7}"
             f"{'-' if wall is None else f'{wall * 1e3:.1f} ms':>9}"
@@ -61,18 +66,21 @@ def table(results):
 
 
 def summary(results):
-    """Mean executed time per mode and refined's improvement over the others, on the
-    scenarios where every mode succeeded."""
+    """Per robot, the mean executed time per mode and refined's improvement over the others,
+    on the scenarios where every mode succeeded."""
     by = {}
     for r in results:
-        by.setdefault(r["scenario"], {})[r["mode"]] = r
-    ok = [m for m in by.values() if all(k in m and m[k]["success"] for k in MODES)]
-    if not ok:
-        return ""
-    times = {k: [m[k]["total_executed_duration"] for m in ok] for k in MODES}
-    vs = {base: paired_stats(times[base], times["refined"]) for base in ("greedy", "default")}
-    parts = ", ".join(f"{k} {sum(times[k]) / len(ok):.2f} s" for k in MODES)
-    return (f"\nmean over {len(ok)} scenarios: {parts}; refined is "
-            f"{100 * vs['greedy']['mean_improvement']:.1f} % faster than greedy and "
-            f"{100 * vs['default']['mean_improvement']:.1f} % faster than default "
-            f"(mean of per-scenario improvements)")
+        by.setdefault(r.get("robot"), {}).setdefault(r["scenario"], {})[r["mode"]] = r
+    lines = []
+    for robot, scenarios in by.items():
+        ok = [m for m in scenarios.values() if all(k in m and m[k]["success"] for k in MODES)]
+        if not ok:
+            continue
+        times = {k: [m[k]["total_executed_duration"] for m in ok] for k in MODES}
+        vs = {base: paired_stats(times[base], times["refined"]) for base in ("greedy", "default")}
+        parts = ", ".join(f"{k} {sum(times[k]) / len(ok):.2f} s" for k in MODES)
+        lines.append(f"\n{robot}: mean over {len(ok)} scenarios: {parts}; refined is "
+                     f"{100 * vs['greedy']['mean_improvement']:.1f} % faster than greedy and "
+                     f"{100 * vs['default']['mean_improvement']:.1f} % faster than default "
+                     f"(mean of per-scenario improvements)")
+    return "".join(lines)

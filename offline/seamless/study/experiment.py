@@ -1,9 +1,10 @@
 """The paper's Table II for the soccer chain: greedy against refined on random scenarios.
 
     seamless experiment --domain soccer --episodes 100 --seed S --json \
-        [--out DIR] [--oracle K] [--profile clean|perturbed] [--jobs 2]
+        [--robot roller|guide] [--out DIR] [--oracle K] [--profile clean|perturbed] [--jobs 2]
 
-1. Random scenarios, seeded by (seed, index): robot, ball and goal anywhere in the area the
+1. Random scenarios, seeded by [SEED_STREAM, seed, index] (the same worlds for either robot
+   and profile): robot, ball and goal anywhere in the area the
    models were babbled in (babble.X_HALF x babble.Y_HALF, 1.5 m inside the field's edge),
    the ball 1 to 6 m from the dribbler point, the goal 1.5 to 6 m from the ball (the
    dribble's trained domain), both at least 1 m from the robot's start; random robot and
@@ -69,20 +70,26 @@ CLEAR_OF_ROBOT = 1.0             # robot centre to ball and to goal [m]
 EPISODE_MAX_TIME = 60.0          # [s] of plant time (each action fails after 30 s)
 FREE_PHIG, FREE_VTRAG = soccer.FREE_ID["phig"], soccer.FREE_ID["vtrag"]
 
+# The first word of every experiment scenario's seed sequence: the experiment's worlds are
+# drawn from [SEED_STREAM, seed, index], clear of babbling's [seed, index] (the training
+# data) and of the soak's stream, so no experiment shares a random stream with training.
+SEED_STREAM = 0x7AB2
+
 RESULT_TIMEOUT = 240.0           # [s] wall, for any one result (an episode takes < 2 s)
 RUN_DEADLINE = 3600.0            # [s] wall, for a whole experiment
 
 
 # ---- scenarios --------------------------------------------------------------------------
-def draw(seed, index, profile_name="clean", profile=None):
+def draw(seed, index, profile_name="clean", profile=None, robot=soccer.DEFAULT_ROBOT):
     """Scenario `index` of the experiment with `seed` (independent of every other one, and
-    the same world for every profile). profile: a Profile instead of PROFILES[name]."""
-    return draw_from(np.random.default_rng([seed, index]),
-                     f"experiment-{profile_name}-{seed}-{index:03d}",
-                     PROFILES[profile_name] if profile is None else profile)
+    the same world for every profile and robot). profile: a Profile instead of
+    PROFILES[name]; robot: the robot that plays it."""
+    return draw_from(np.random.default_rng([SEED_STREAM, seed, index]),
+                     f"experiment-{robot}-{profile_name}-{seed}-{index:03d}",
+                     PROFILES[profile_name] if profile is None else profile, robot)
 
 
-def draw_from(rng, name, profile):
+def draw_from(rng, name, profile, robot=soccer.DEFAULT_ROBOT):
     """The experiment's geometry drawn from `rng`: the robot at rest in the area, the ball
     APPROACH_DIST from its dribbler point, the goal DRIBBLE_DIST from the ball, both clear
     of the robot."""
@@ -97,17 +104,17 @@ def draw_from(rng, name, profile):
     return Scenario(name=name, domain="soccer",
                     seed=int(rng.integers(0, 2**31)), robot=Pose(rx, ry, phi, 0.0),
                     ball=Pose(bx, by), goal=Pose(gx, gy, gphi), max_time=EPISODE_MAX_TIME,
-                    profile=profile)
+                    profile=profile, robot_type=robot)
 
 
-def write_scenarios(seed, n, profile_name, directory, profile=None):
+def write_scenarios(seed, n, profile_name, directory, profile=None, robot=soccer.DEFAULT_ROBOT):
     """Draw, write and re-load (validate) n scenarios; returns the loaded Scenarios."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     out = []
     for i in range(n):
         path = directory / f"{i:03d}.json"
-        draw(seed, i, profile_name, profile).write(path)
+        draw(seed, i, profile_name, profile, robot).write(path)
         out.append(scenario_mod.load(path))
     return out
 
@@ -219,11 +226,13 @@ def text_report(res):
 def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K,
         profile="clean", jobs=None, figures=True, figure_episode=None,
         oracle_angles=ORACLE_ANGLES, oracle_speeds=ORACLE_SPEEDS, oracle_rounds=ORACLE_ROUNDS,
-        sensor_noise=None, progress=None, refine_evals=None, refine_deadline_us=None):
+        sensor_noise=None, progress=None, refine_evals=None, refine_deadline_us=None,
+        robot=soccer.DEFAULT_ROBOT):
     """The whole experiment; returns the result dict (also written to OUT/result.json).
     sensor_noise: overrides the profile's (to study the runtime's sensitivity to it).
     refine_evals, refine_deadline_us: the runtime's refinement budget and deadline (None:
-    its defaults), e.g. for models whose predictions cost more."""
+    its defaults), e.g. for models whose predictions cost more. robot: the soccer robot
+    (soccer.ROBOTS) that plays every scenario; its own models refine."""
     import json
     if domain != "soccer":
         raise ValueError(f"unknown domain {domain!r}")
@@ -231,8 +240,9 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
         raise ValueError(f"unknown profile {profile!r} (one of {', '.join(PROFILES)})")
     if episodes < 1:
         raise ValueError("episodes must be >= 1")
+    soccer.robot_id(robot)       # a ValueError for an unknown robot
     t_start = time.monotonic()
-    out = Path(out) if out else BUILD / "experiment" / profile
+    out = Path(out) if out else BUILD / "experiment" / robot / profile
     out.mkdir(parents=True, exist_ok=True)
     scen_dir = out / "scenarios"
     for old in scen_dir.glob("*.json"):       # a previous, longer run's files
@@ -242,7 +252,7 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
         plant = Profile(sensor_noise=float(sensor_noise), actuation_delay=plant.actuation_delay,
                         wheel_slip=plant.wheel_slip,
                         ball_rolling_friction=plant.ball_rolling_friction)
-    scenarios = write_scenarios(seed, episodes, profile, scen_dir, plant)
+    scenarios = write_scenarios(seed, episodes, profile, scen_dir, plant, robot)
     paths = [Path(s.source) for s in scenarios]
     k_oracle = max(0, min(oracle, episodes))
     jobs = max(1, jobs or os.cpu_count() or 1)
@@ -253,7 +263,8 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
                                         ("--refine-deadline-us", refine_deadline_us))
                       if v is not None}
     pool = Pool(_episode, jobs,
-                {"runtime_args": tuple(str(a) for kv in refine_options.items() for a in kv)},
+                {"runtime_args": tuple(str(a) for kv in refine_options.items() for a in kv),
+                 "robot": robot},
                 what="experiment workers")
     runs = {}                 # (index, mode) -> (result, error)
     fig_runs = {}
@@ -357,7 +368,7 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
         records.append(rec)
     ok = [r for r in records if r["all_succeeded"]]
     t = {m: [r[m]["total_executed_duration"] for r in ok] for m in MODES}
-    models = predict.Models()
+    models = predict.Models(robot)
     for r in ok:
         g, s = r["greedy"]["total_executed_duration"], r["refined"]["total_executed_duration"]
         r["improvement_refined_over_greedy"] = (g - s) / g
@@ -429,8 +440,9 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
                     for a in r[m]["actions"] if a.get("refinement_deadline_hit"))
     share = oracle_out["share"] if oracle_out else None
     res = {
-        "domain": domain, "profile": profile, "profile_values": dict(plant.__dict__),
-        "seed": seed, "episodes": episodes, "jobs": jobs, "out_dir": str(out),
+        "domain": domain, "robot": robot, "profile": profile,
+        "profile_values": dict(plant.__dict__),
+        "seed": seed, "seed_stream": [SEED_STREAM, seed, "index"], "episodes": episodes, "jobs": jobs, "out_dir": str(out),
         "scenario_dir": str(scen_dir),
         "replay": f"seamless episode {scen_dir}/NNN.json --mode default|greedy|refined --json",
         "table_ii": table,

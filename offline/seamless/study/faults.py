@@ -254,7 +254,7 @@ def _flood_states(sr, limit):
     for k in range(limit):
         m = sr.state_t()
         m.utime, m.tick, m.epoch = k * 1000, k, FLOOD_EPOCH
-        m.domain = sr.state_t.DOMAIN_SOCCER
+        m.domain, m.robot = sr.state_t.DOMAIN_SOCCER, sr.state_t.ROBOT_ROLLER
         m.robot_x, m.ball_x = -2.0, -1.66
         yield m.encode()
 

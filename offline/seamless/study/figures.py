@@ -48,7 +48,7 @@ def predicted_curves(models, start, ball, goal, vtrag, phis):
 def figure3(path, sc, index, greedy, refined, sweep=()):
     """sweep: [(phig, executed episode result)] at refined's arrival speed."""
     plt = _pyplot()
-    models = predict.Models()
+    models = predict.Models(sc.robot_type)
     ball, goal = (sc.ball.x, sc.ball.y), (sc.goal.x, sc.goal.y, sc.goal.phi)
     fr, fg = _free(refined), _free(greedy)
     v = fr["vtrag"]

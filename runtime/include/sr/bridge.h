@@ -41,6 +41,7 @@ typedef enum { SR_BRIDGE_SOCCER = 0, SR_BRIDGE_ARM = 1 } sr_bridge_domain;
 typedef struct {
     int64_t utime, tick;
     int32_t epoch;
+    int32_t robot;          /* state_t.robot: sr_robot_id */
     sr_actions_state_t state;
 } sr_bridge_state_msg_t;
 
@@ -154,8 +155,16 @@ sr_status sr_bridge_init_domain(sr_bridge_t *bridge, int32_t domain, const char 
                                 sr_bridge_publish_fn publish, void *publish_ctx,
                                 const sr_log_t *log, int64_t wall_us);
 
+/* The soccer robot the bridge drives (sr_robot_id; SR_ROBOT_ROLLER after init): its
+ * controllers' limits (sr_config_for_robot), and the only robot whose states it takes, a
+ * state of another robot being counted in n_malformed and dropped (SR_E_ROBOT). Resets the
+ * executor: call before sr_bridge_set_models. SR_E_ROBOT for an unknown id, SR_E_CONFIG on
+ * an arm bridge or with a chain loaded. */
+sr_status sr_bridge_set_robot(sr_bridge_t *bridge, int32_t robot);
+
 /* The action models and the refiner's options of the domain's executor
- * (sr_exec_set_models, sr_arm_exec_set_models). */
+ * (sr_exec_set_models, sr_arm_exec_set_models): SR_E_ROBOT for a soccer bridge given the
+ * models of another robot than its own. */
 sr_status sr_bridge_set_models(sr_bridge_t *bridge, const sr_model_registry_t *models,
                                const sr_refine_opts_t *opts, const sr_clock_t *wall);
 

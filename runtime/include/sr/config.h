@@ -7,6 +7,8 @@
 #ifndef SR_CONFIG_H
 #define SR_CONFIG_H
 
+#include <stdint.h>
+
 #include "sr/status.h"
 
 #ifdef __cplusplus
@@ -28,6 +30,14 @@ extern "C" {
  * polled every half period the stop goes out within two control periods of the last state. */
 #define SR_STALE_US 15000
 #define SR_BRIDGE_POLL_US (SR_CONTROL_PERIOD_US / 2)
+
+/* ---- the soccer robots (docs/dribbler.md) ------------------------------------------- *
+ * Both share the chassis, the drive and the geometry below; they hold the ball differently,
+ * so their dribbling limits differ. The ids are state_t.ROBOT_* (the bridge checks them). */
+typedef enum {
+    SR_ROBOT_ROLLER = 1,        /* a driven roller: brakes and turns with the ball */
+    SR_ROBOT_GUIDE = 2          /* the paper's robot: a passive concave ball guide */
+} sr_robot_id;
 
 /* ---- soccer geometry (docs/protocol.md) ---------------------------------------------- */
 #define SR_DRIBBLER_OFFSET 0.34     /* held-ball centre ahead of the robot centre [m] */
@@ -79,6 +89,20 @@ extern "C" {
 #define SR_DRIBBLE_SEAT_DECEL 0.3   /* braking until then [m/s^2] */
 #define SR_DRIBBLE_SEAT_V 0.2       /* speed into a ball ahead of the pocket, at least; and
                                        no faster than this or the hand-over speed [m/s] */
+
+/* ---- the guide robot's dribbling limits ------------------------------------------------ *
+ * `make sim-measure` (docs/dribbler.md, "The paper's robot"): with nothing pulling the ball
+ * back, it holds the ball braking at 0.5 m/s^2 and turning at 0.25 to 0.375 rad/s up to
+ * 1 m/s (0.125 at 1.5 and 2 m/s), and not at all turning in place. The defaults keep a
+ * margin below those figures; every other dribbling limit is the roller robot's. */
+#define SR_GUIDE_DRIBBLE_OMEGA_MAX 0.20 /* yaw rate with the ball, moving [rad/s] */
+#define SR_GUIDE_DRIBBLE_OMEGA_SPIN 0.02 /* ... at a standstill: next to none [rad/s] */
+#define SR_GUIDE_DRIBBLE_ALPHA_MAX 1.0  /* yaw acceleration with the ball [rad/s^2] */
+#define SR_GUIDE_DRIBBLE_DECEL_MAX 0.40 /* braking with the ball [m/s^2] */
+#define SR_GUIDE_DRIBBLE_R_MIN 1.5      /* tightest planned arc: v_turning / omega_max [m] */
+#define SR_GUIDE_DRIBBLE_R_MAX 5.0      /* widest planned arc: v_aligned / omega_max [m] */
+#define SR_GUIDE_DRIBBLE_SEAT_OMEGA 0.02 /* yaw rate until the ball is seated [rad/s] */
+#define SR_GUIDE_APPROACH_SETTLE_DECEL 0.3 /* the last metres into the ball [m/s^2] */
 
 /* ---- post-condition tolerances ------------------------------------------------------- */
 #define SR_TOL_POS 0.05             /* reference point within this of the goal [m] */
@@ -152,6 +176,7 @@ typedef struct {
 
 /* Run-time configuration of the controllers and the executor. */
 typedef struct {
+    int32_t soccer_robot;       /* sr_robot_id these limits are for */
     double dt;                  /* control period [s] */
     double action_time_limit;   /* [s] */
     sr_config_robot_t robot;
@@ -161,8 +186,18 @@ typedef struct {
     sr_config_approach_t approach;
 } sr_config_t;
 
-/* Fills *cfg with the defaults above. */
+/* Fills *cfg with the defaults above: the roller robot's. */
 sr_status sr_config_default(sr_config_t *cfg);
+
+/* Fills *cfg with the defaults of a soccer robot (sr_robot_id); SR_E_ROBOT, *cfg untouched,
+ * for another value. */
+sr_status sr_config_for_robot(sr_config_t *cfg, int32_t robot);
+
+/* "roller", "guide"; NULL for another id. */
+const char *sr_robot_name(int32_t robot);
+
+/* The id of a robot's name; 0 for any other name (or NULL). */
+int32_t sr_robot_from_name(const char *name);
 
 /* SR_OK, or SR_E_CONFIG if a value is not finite, not positive where it must be, a dribbling
  * limit exceeds the robot's, a range of radii is empty, or a tolerance cannot be met. */

@@ -31,7 +31,7 @@ extern "C" {
 /* Layout version of the generated tables. The generator writes the same number into every
  * file it makes, and a mismatch is an #error there. Bump both on any change to the structs
  * below (codegen/seamless_codegen/models.py: MODEL_ABI). */
-#define SR_MODEL_ABI 1
+#define SR_MODEL_ABI 2
 
 #define SR_MODEL_MAX_TYPES 16   /* action types 0..15 have a registry slot */
 #define SR_MODEL_MAX_NODES 4096 /* largest tree sr_model_validate accepts */
@@ -52,6 +52,8 @@ typedef struct {
 typedef struct {
     int32_t abi;                  /* SR_MODEL_ABI of the generator */
     int32_t action_type;          /* the action it predicts (sr/actions.h for soccer) */
+    int32_t robot;                /* the soccer robot it was learned on (sr_robot_id); 0:
+                                     not a soccer robot's (the arm's reach) */
     const char *action_name;
     int32_t transform;            /* sr_features_kind */
     int32_t n_features;           /* = sr_features_count(transform) */
@@ -82,16 +84,17 @@ sr_status sr_model_predict_one(const sr_model_t *m, const double *params, int32_
                                sr_model_result_t *out);
 
 /* Action type -> model, filled once at init from the generated list
- * (runtime/models/sr_models.h: sr_models_all, SR_MODELS_COUNT). Caller-owned. */
+ * (runtime/models/sr_models.h: one list per robot, e.g. sr_models_roller). Caller-owned. */
 typedef struct {
     const sr_model_t *by_type[SR_MODEL_MAX_TYPES];
     int32_t n_models;
+    int32_t robot;         /* the soccer robot of its soccer models; 0: it has none */
 } sr_model_registry_t;
 
 /* Validates every model and indexes it by action type. SR_E_ARG: null registry, or null
  * list with n > 0; SR_E_CONFIG: a model fails sr_model_validate, or two share a type;
- * SR_E_CAPACITY: an action type outside 0..SR_MODEL_MAX_TYPES-1. On error the registry
- * is left empty. */
+ * SR_E_CAPACITY: an action type outside 0..SR_MODEL_MAX_TYPES-1; SR_E_ROBOT: models of two
+ * soccer robots. On error the registry is left empty. */
 sr_status sr_model_registry_init(sr_model_registry_t *r, const sr_model_t *const *models,
                                  int32_t n);
 

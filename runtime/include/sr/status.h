@@ -48,7 +48,8 @@ extern "C" {
     X(SR_E_DOMAIN,       -30, "a state of another domain (state_t.domain)")                 \
     X(SR_E_TICK,         -31, "a state with a negative tick")                               \
     X(SR_E_TIME_BACK,    -32, "a state older than the last accepted one of its epoch (utime went back)") \
-    X(SR_E_BALL_TOO_CLOSE, -33, "approachBall: the ball starts in the dribbler off phig or vtrag; turning there would push it away")
+    X(SR_E_BALL_TOO_CLOSE, -33, "approachBall: the ball starts in the dribbler off phig or vtrag; turning there would push it away") \
+    X(SR_E_ROBOT,        -34, "a state or an action model of another soccer robot than the runtime's (state_t.robot, sr_model_t.robot)")
 
 #define SR_STATUS_ENUM_(name, value, text) name = (value),
 typedef enum { SR_STATUS_LIST(SR_STATUS_ENUM_) } sr_status;

@@ -88,6 +88,7 @@ sr_status sr_bridge_decode_state(const void *buf, size_t len, sr_bridge_state_ms
     out->utime = m->utime;
     out->tick = m->tick;
     out->epoch = m->epoch;
+    out->robot = m->robot;
     out->state = (sr_actions_state_t){
         .x = m->robot_x, .y = m->robot_y, .phi = m->robot_phi, .v = m->robot_v,
         .omega = m->robot_omega, .ball_x = m->ball_x, .ball_y = m->ball_y,
@@ -290,6 +291,7 @@ static void publish_status(sr_bridge_t *b, int64_t wall_us)
         .action_index = action_index(b),
         .last_tick = b->last_tick,
         .last_status = b->last_status,
+        .robot = (int8_t)(b->domain == SR_BRIDGE_SOCCER ? b->cfg.soccer_robot : 0),
         .n_state = b->n_state,
         .n_chain = b->n_chain,
         .n_malformed = b->n_malformed,
@@ -540,6 +542,20 @@ sr_status sr_bridge_set_await_plan(sr_bridge_t *b, bool on)
     return SR_OK;
 }
 
+sr_status sr_bridge_set_robot(sr_bridge_t *b, int32_t robot)
+{
+    if (b == NULL)
+        return SR_E_ARG;
+    if (b->domain != SR_BRIDGE_SOCCER || b->state != SRMSG_RUNTIME_STATUS_T_STATE_IDLE)
+        return SR_E_CONFIG;
+    sr_config_t cfg;
+    sr_status st = sr_config_for_robot(&cfg, robot);
+    if (st != SR_OK)
+        return st;
+    b->cfg = cfg;
+    return sr_exec_init(&b->exec, &b->cfg, &b->clock, on_event, b, &b->log);
+}
+
 sr_status sr_bridge_set_models(sr_bridge_t *b, const sr_model_registry_t *models,
                                const sr_refine_opts_t *opts, const sr_clock_t *wall)
 {
@@ -771,6 +787,11 @@ static sr_status handle_state(sr_bridge_t *b, const void *buf, size_t len, int64
     if (st != SR_OK)
         return dropped(b, st, "bridge: state dropped (malformed, not finite, another "
                               "domain or a negative tick)");
+    if (m.robot != b->cfg.soccer_robot) {
+        b->last_status = SR_E_ROBOT; /* a setup fault, not noise: the status says so */
+        return dropped(b, SR_E_ROBOT, "bridge: state dropped (of another robot than the "
+                                      "runtime's: its limits and models do not hold)");
+    }
     if (resent_state(b, m.epoch, m.tick)) {
         answer_again(b, m.epoch, wall_us);
         return SR_OK;

@@ -102,14 +102,17 @@ static void log_stderr(void *ctx, sr_log_level level, const char *msg)
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: sr_runtime [--domain soccer|arm] [--lcm URL] [--lcm-state URL]\n"
-               "                  [--lcm-cmd URL] [--suffix S]\n"
+    fprintf(f, "usage: sr_runtime [--domain soccer|arm] [--robot NAME] [--lcm URL]\n"
+               "                  [--lcm-state URL] [--lcm-cmd URL] [--suffix S]\n"
                "                  [--refine-strategy compass|ga] [--refine-evals N]\n"
                "                  [--refine-deadline-us N] [--refine-seed N] [--await-plan]\n"
                "                  [--lcm-queue N] [--quiet]\n"
                "  --domain D    soccer (default: state_t/cmd_t on SR_STATE/SR_CMD, ...) or arm\n"
                "                (arm_state_t/arm_cmd_t, chains of reach actions, every channel\n"
                "                with the _ARM infix: SR_STATE_ARM, SR_CMD_ARM, SR_CHAIN_ARM, ...)\n"
+               "  --robot NAME  the soccer robot driven: roller (default) or guide, the paper's\n"
+               "                robot (docs/dribbler.md): its controllers' limits and its models;\n"
+               "                a state of the other robot is dropped (SR_E_ROBOT)\n"
                "  --lcm URL     LCM provider (default: LCM's default, udpm)\n"
                "  --lcm-state URL  receive SR_STATE there instead (default: --lcm)\n"
                "  --lcm-cmd URL    publish SR_CMD there instead (default: --lcm)\n"
@@ -136,6 +139,8 @@ int main(int argc, char **argv)
     int quiet = 0, await_plan = 0;
     long long lcm_queue = SR_RUNTIME_LCM_QUEUE_DEFAULT;
     int32_t domain = SR_BRIDGE_SOCCER;
+    int32_t robot = SR_ROBOT_ROLLER;
+    const char *robot_option = NULL;
     sr_refine_opts_t ropts;
     sr_refine_opts_default(&ropts);
     for (int i = 1; i < argc; ++i) {
@@ -147,6 +152,14 @@ int main(int argc, char **argv)
                 domain = SR_BRIDGE_ARM;
             } else {
                 fprintf(stderr, "sr_runtime: --domain: %s is not soccer or arm\n", v);
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--robot") == 0 && i + 1 < argc) {
+            robot_option = argv[++i];
+            robot = sr_robot_from_name(robot_option);
+            if (robot == 0) {
+                fprintf(stderr, "sr_runtime: --robot: %s is not roller or guide\n",
+                        robot_option);
                 return 2;
             }
         } else if (strcmp(argv[i], "--lcm") == 0 && i + 1 < argc) {
@@ -201,6 +214,10 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    if (robot_option != NULL && domain != SR_BRIDGE_SOCCER) {
+        fprintf(stderr, "sr_runtime: --robot: robots are for the soccer domain only\n");
+        return 2;
+    }
     if (await_plan && domain != SR_BRIDGE_SOCCER) {
         fprintf(stderr, "sr_runtime: --await-plan: plans are for the soccer domain only\n");
         return 2;
@@ -237,6 +254,12 @@ int main(int argc, char **argv)
         destroy_lcms(&lcms);
         return 1;
     }
+    if (domain == SR_BRIDGE_SOCCER && sr_bridge_set_robot(&bridge, robot) != SR_OK) {
+        fprintf(stderr, "sr_runtime: the %s robot's configuration is refused\n",
+                sr_robot_name(robot));
+        destroy_lcms(&lcms);
+        return 1;
+    }
     sr_bridge_set_await_plan(&bridge, await_plan != 0);
     /* The generated binding tables (runtime/bindings/): each must validate, ids unique. */
     static sr_plan_registry_t bindings;
@@ -256,7 +279,10 @@ int main(int argc, char **argv)
     /* The generated action models (runtime/models/), for predictions and refinement. */
     static sr_model_registry_t models;
     static sr_clock_t wall;
-    sr_status ms = sr_model_registry_init(&models, sr_models_all, SR_MODELS_COUNT);
+    /* The robot's own models (and those of no robot: the arm's) */
+    sr_status ms = robot == SR_ROBOT_GUIDE
+                       ? sr_model_registry_init(&models, sr_models_guide, SR_MODELS_GUIDE_COUNT)
+                       : sr_model_registry_init(&models, sr_models_roller, SR_MODELS_ROLLER_COUNT);
     if (ms == SR_OK)
         ms = sr_clock_init(&wall, wall_clock_now, NULL);
     if (ms == SR_OK)

@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 _Static_assert(SR_MAX_FREE_PARAMS <= SR_MAX_VALUES, "more free ids than ids");
 _Static_assert(SR_MAX_VALUES <= 255, "value slots are stored as uint8_t");
@@ -12,6 +13,7 @@ sr_status sr_config_default(sr_config_t *cfg)
 {
     if (cfg == NULL)
         return SR_E_ARG;
+    cfg->soccer_robot = SR_ROBOT_ROLLER;
     cfg->dt = SR_CONTROL_PERIOD_S;
     cfg->action_time_limit = SR_ACTION_TIME_LIMIT_S;
     cfg->robot = (sr_config_robot_t){
@@ -77,6 +79,47 @@ sr_status sr_config_default(sr_config_t *cfg)
     return SR_OK;
 }
 
+sr_status sr_config_for_robot(sr_config_t *cfg, int32_t robot)
+{
+    if (cfg == NULL)
+        return SR_E_ARG;
+    if (sr_robot_name(robot) == NULL)
+        return SR_E_ROBOT;
+    sr_config_default(cfg);
+    cfg->soccer_robot = robot;
+    if (robot == SR_ROBOT_GUIDE) {
+        cfg->dribble.omega_max = SR_GUIDE_DRIBBLE_OMEGA_MAX;
+        cfg->dribble.omega_spin = SR_GUIDE_DRIBBLE_OMEGA_SPIN;
+        cfg->dribble.alpha_max = SR_GUIDE_DRIBBLE_ALPHA_MAX;
+        cfg->dribble.decel_max = SR_GUIDE_DRIBBLE_DECEL_MAX;
+        cfg->dribble.r_min = SR_GUIDE_DRIBBLE_R_MIN;
+        cfg->dribble.r_max = SR_GUIDE_DRIBBLE_R_MAX;
+        cfg->dribble.seat_omega = SR_GUIDE_DRIBBLE_SEAT_OMEGA;
+        cfg->approach.settle_decel = SR_GUIDE_APPROACH_SETTLE_DECEL;
+    }
+    return SR_OK;
+}
+
+const char *sr_robot_name(int32_t robot)
+{
+    switch (robot) {
+    case SR_ROBOT_ROLLER:
+        return "roller";
+    case SR_ROBOT_GUIDE:
+        return "guide";
+    default:
+        return NULL;
+    }
+}
+
+int32_t sr_robot_from_name(const char *name)
+{
+    for (int32_t r = SR_ROBOT_ROLLER; r <= SR_ROBOT_GUIDE; ++r)
+        if (name != NULL && strcmp(name, sr_robot_name(r)) == 0)
+            return r;
+    return 0;
+}
+
 static int positive(double x) { return isfinite(x) && x > 0.0; }
 
 sr_status sr_config_validate(const sr_config_t *cfg)
@@ -88,6 +131,8 @@ sr_status sr_config_validate(const sr_config_t *cfg)
     const sr_config_tol_t *t = &cfg->tol;
     const sr_config_pose_t *p = &cfg->pose;
     const sr_config_approach_t *a = &cfg->approach;
+    if (sr_robot_name(cfg->soccer_robot) == NULL)
+        return SR_E_CONFIG;
     const double all_positive[] = {
         cfg->dt, cfg->action_time_limit,
         r->v_max, r->omega_max, r->accel_max, r->decel_max, r->alpha_max, r->lat_accel_max,

@@ -35,6 +35,9 @@ sr_status sr_exec_set_models(sr_exec_t *exec, const sr_model_registry_t *models,
 {
     if (exec == NULL || !exec->initialised)
         return SR_E_ARG;
+    /* Another robot's models would mispredict every duration, silently. */
+    if (models != NULL && models->robot != 0 && models->robot != exec->cfg.soccer_robot)
+        return SR_E_ROBOT;
     return sr_exec_refiner_set_(&exec->refiner, models, opts, wall);
 }
 

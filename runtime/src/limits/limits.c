@@ -35,6 +35,7 @@
     X(model_max_types, SR_MODEL_MAX_TYPES)                          \
     X(model_leaf, SR_MODEL_LEAF)                                    \
     X(model_nan_duration, SR_MODEL_NAN_DURATION)                    \
+    X(model_registry_size, sizeof(sr_model_registry_t))             \
     X(features_max, SR_FEATURES_MAX)                                \
     X(actions_n_params, SR_ACTIONS_N_PARAMS)                        \
     X(actions_n_start, SR_ACTIONS_N_START)                          \
@@ -42,6 +43,8 @@
     X(action_approach_ball, SR_ACTIONS_APPROACH_BALL)               \
     X(action_dribble_ball, SR_ACTIONS_DRIBBLE_BALL)                 \
     X(action_reach, SR_ACTIONS_REACH)                               \
+    X(robot_roller, SR_ROBOT_ROLLER)                                \
+    X(robot_guide, SR_ROBOT_GUIDE)                                  \
     X(chain_mode_default, SR_CHAIN_MODE_DEFAULT)                    \
     X(chain_mode_greedy, SR_CHAIN_MODE_GREEDY)                      \
     X(chain_mode_refined, SR_CHAIN_MODE_REFINED)                    \

@@ -3,6 +3,8 @@
  * change both (test/python/test_codegen.py checks them bit for bit). */
 #include "sr/model.h"
 
+#include "sr/config.h"
+
 #include <math.h>
 #include <stddef.h>
 
@@ -21,7 +23,7 @@ sr_status sr_model_validate(const sr_model_t *m)
     if (m == NULL)
         return SR_E_ARG;
     if (m->abi != SR_MODEL_ABI || m->nodes == NULL || m->coef == NULL || m->x_min == NULL ||
-        m->x_max == NULL)
+        m->x_max == NULL || (m->robot != 0 && sr_robot_name(m->robot) == NULL))
         return SR_E_CONFIG;
     const int32_t nf = m->n_features;
     if (nf <= 0 || nf > SR_FEATURES_MAX || nf != sr_features_count(m->transform))

@@ -9,6 +9,7 @@ static void clear(sr_model_registry_t *r)
     for (int32_t t = 0; t < SR_MODEL_MAX_TYPES; ++t)
         r->by_type[t] = NULL;
     r->n_models = 0;
+    r->robot = 0;
 }
 
 sr_status sr_model_registry_init(sr_model_registry_t *r, const sr_model_t *const *models,
@@ -34,6 +35,12 @@ sr_status sr_model_registry_init(sr_model_registry_t *r, const sr_model_t *const
             clear(r);
             return SR_E_CONFIG;
         }
+        if (m->robot != 0 && r->robot != 0 && m->robot != r->robot) {
+            clear(r);
+            return SR_E_ROBOT;
+        }
+        if (m->robot != 0)
+            r->robot = m->robot;
         r->by_type[m->action_type] = m;
         ++r->n_models;
     }

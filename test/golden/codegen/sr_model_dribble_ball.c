@@ -1,7 +1,7 @@
 /* sr_model_dribble_ball.c: the action model of dribbleBall (action type 3), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless_codegen.models 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 2
  * data: golden rows of test/python/test_codegen.py
  *   120 rows, sha256 c112d21617180131e7c8fbdd8cb308807502576bb98c493a4bc85d1d0feb7fc1
  * options: sha256 124b97c839e78880fd7e60b31485c06a81af2f15f5f3833353e9083b4815deb0
@@ -11,8 +11,8 @@
 
 #include "sr_model_dribble_ball.h"
 
-#if SR_MODEL_ABI != 1
-#error "model ABI mismatch: regenerate with make models (sr_model_dribble_ball.c was generated for model ABI 1)"
+#if SR_MODEL_ABI != 2
+#error "model ABI mismatch: regenerate with make models (sr_model_dribble_ball.c was generated for model ABI 2)"
 #endif
 
 /* { feature, left, right, leaf, threshold }: left when x[feature] <= threshold */
@@ -57,8 +57,9 @@ static const double x_max[SR_MODEL_DRIBBLE_BALL_N_FEATURES] = {
 };
 
 const sr_model_t sr_model_dribble_ball = {
-    .abi = 1,
+    .abi = 2,
     .action_type = SR_MODEL_DRIBBLE_BALL_ACTION_TYPE,
+    .robot = 0,
     .action_name = "dribbleBall",
     .transform = 1, /* pose_to_pose */
     .n_features = SR_MODEL_DRIBBLE_BALL_N_FEATURES,

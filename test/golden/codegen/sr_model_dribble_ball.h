@@ -1,7 +1,7 @@
 /* sr_model_dribble_ball.h: the action model of dribbleBall (action type 3), a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless_codegen.models 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 2
  * data: golden rows of test/python/test_codegen.py
  *   120 rows, sha256 c112d21617180131e7c8fbdd8cb308807502576bb98c493a4bc85d1d0feb7fc1
  * options: sha256 124b97c839e78880fd7e60b31485c06a81af2f15f5f3833353e9083b4815deb0
@@ -14,8 +14,8 @@
 
 #include "sr/model.h"
 
-#if SR_MODEL_ABI != 1
-#error "model ABI mismatch: regenerate with make models (sr_model_dribble_ball.h was generated for model ABI 1)"
+#if SR_MODEL_ABI != 2
+#error "model ABI mismatch: regenerate with make models (sr_model_dribble_ball.h was generated for model ABI 2)"
 #endif
 
 #ifdef __cplusplus

@@ -1,7 +1,7 @@
 /* sr_models.h: every generated action model, for sr_model_registry_init.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless_codegen.models 1, model ABI 1
+ * generator: seamless_codegen.models 1, model ABI 2
  * dribbleBall (type 3): data sha256 c112d21617180131e7c8fbdd8cb308807502576bb98c493a4bc85d1d0feb7fc1 */
 
 #ifndef SR_MODELS_H
@@ -9,8 +9,8 @@
 
 #include "sr/model.h"
 
-#if SR_MODEL_ABI != 1
-#error "model ABI mismatch: regenerate with make models (sr_models.h was generated for model ABI 1)"
+#if SR_MODEL_ABI != 2
+#error "model ABI mismatch: regenerate with make models (sr_models.h was generated for model ABI 2)"
 #endif
 
 #ifdef __cplusplus
@@ -19,7 +19,7 @@ extern "C" {
 
 #define SR_MODELS_COUNT 1
 
-/* In the order of their action type, then a NULL. */
+/* Every model, in the order of their action type, then a NULL. */
 extern const sr_model_t *const sr_models_all[SR_MODELS_COUNT + 1];
 
 #ifdef __cplusplus

@@ -1,22 +1,22 @@
-/* sr_model_dribble_ball.c: the action model of dribbleBall (action type 3), a model tree.
+/* sr_model_roller_dribble_ball.c: the action model of dribbleBall (action type 3) on the roller robot, a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless_codegen.models 1, model ABI 1
- * data: soccer_dribbleBall.lcmlog
+ * generator: seamless_codegen.models 1, model ABI 2
+ * data: roller_dribbleBall.lcmlog
  *   750 rows, sha256 51524a7228268618cc360f6f8745b6c05a17e1e7eddddb5573e5fba30ff7d4ed
  * options: sha256 89d6ce9db3ef3293ef78e18561c35e0d0ecd36b47f13c56217c3d74e420aa48c
  *   {"action":"dribbleBall","action_type":3,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":true,"smoothing":0.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.09137629235339355,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"lead_pose_50cm"}
  * test MAE 0.0916 s on 250 held-out rows (fit on the other 500); these tables are fit on all 750.
  * tree: 21 leaves, 41 nodes; features (lead_pose_50cm): dist, a_goal, a_at_goal, vtra, vtrag */
 
-#include "sr_model_dribble_ball.h"
+#include "sr_model_roller_dribble_ball.h"
 
-#if SR_MODEL_ABI != 1
-#error "model ABI mismatch: regenerate with make models (sr_model_dribble_ball.c was generated for model ABI 1)"
+#if SR_MODEL_ABI != 2
+#error "model ABI mismatch: regenerate with make models (sr_model_roller_dribble_ball.c was generated for model ABI 2)"
 #endif
 
 /* { feature, left, right, leaf, threshold }: left when x[feature] <= threshold */
-static const sr_model_node_t nodes[SR_MODEL_DRIBBLE_BALL_N_NODES] = {
+static const sr_model_node_t nodes[SR_MODEL_ROLLER_DRIBBLE_BALL_N_NODES] = {
     { 2, 1, 22, -1, 0x1.152f185b310bcp-3 }, /* 0: a_at_goal <= 0.13534373310370096, 750 rows */
     { 1, 2, 15, -1, 0x1.2dbaae4452c06p+1 }, /* 1: a_goal <= 2.3572595437631234, 381 rows */
     { 0, 3, 8, -1, 0x1.1c9843de141e7p+1 }, /* 2: dist <= 2.2233967623108017, 280 rows */
@@ -61,7 +61,7 @@ static const sr_model_node_t nodes[SR_MODEL_DRIBBLE_BALL_N_NODES] = {
 };
 
 /* Leaf models, M5 smoothing folded in: y = c0 + c1 x0 + c2 x1 + ... */
-static const double coef[SR_MODEL_DRIBBLE_BALL_N_LEAVES][SR_MODEL_DRIBBLE_BALL_N_FEATURES + 1] = {
+static const double coef[SR_MODEL_ROLLER_DRIBBLE_BALL_N_LEAVES][SR_MODEL_ROLLER_DRIBBLE_BALL_N_FEATURES + 1] = {
     { 0x1.d57eadba5aa54p+0, 0x1.bc010edeafe70p-1, 0x1.c26b5d63268f7p-1, -0x1.673bef1c65ec0p+0, -0x1.fa7bfc0b05d35p-2, 0x0.0p+0 }, /* leaf 0 */
     { 0x1.74c118443e858p+0, 0x1.04a67c81ebf2ep-1, 0x1.66d6caf3779ddp+0, -0x1.8d1a08c4e35fcp+0, -0x1.02b1d3656a316p-3, 0x0.0p+0 }, /* leaf 1 */
     { 0x1.59e176ec95740p-1, 0x1.2b91b9e0e476bp+0, 0x1.062b881ed549cp+0, -0x1.e00e33ac7b641p+0, 0x1.d5b056f97b893p-2, 0x0.0p+0 }, /* leaf 2 */
@@ -86,14 +86,14 @@ static const double coef[SR_MODEL_DRIBBLE_BALL_N_LEAVES][SR_MODEL_DRIBBLE_BALL_N
 };
 
 /* The training domain: inputs outside it are clamped (and flagged). */
-static const double x_min[SR_MODEL_DRIBBLE_BALL_N_FEATURES] = {
+static const double x_min[SR_MODEL_ROLLER_DRIBBLE_BALL_N_FEATURES] = {
     0x1.fdfc55fbc2178p-1, /* dist = 0.9960657949277865 */
     0x1.fc0a875388000p-10, /* a_goal = 0.0019380230995764691 */
     -0x1.91d02745d5d9dp+1, /* a_at_goal = -3.1391648379319137 */
     0x1.520d2de67c09ep-6, /* vtra = 0.020633025002041998 */
     0x0.0p+0, /* vtrag = 0.0 */
 };
-static const double x_max[SR_MODEL_DRIBBLE_BALL_N_FEATURES] = {
+static const double x_max[SR_MODEL_ROLLER_DRIBBLE_BALL_N_FEATURES] = {
     0x1.9e46474684556p+2, /* dist = 6.473039454330623 */
     0x1.918663f7e0ac7p+1, /* a_goal = 3.1369137726154324 */
     0x1.91c32fb7652dcp+1, /* a_at_goal = 3.1387691159710425 */
@@ -101,14 +101,15 @@ static const double x_max[SR_MODEL_DRIBBLE_BALL_N_FEATURES] = {
     0x0.0p+0, /* vtrag = 0.0 */
 };
 
-const sr_model_t sr_model_dribble_ball = {
-    .abi = 1,
-    .action_type = SR_MODEL_DRIBBLE_BALL_ACTION_TYPE,
+const sr_model_t sr_model_roller_dribble_ball = {
+    .abi = 2,
+    .action_type = SR_MODEL_ROLLER_DRIBBLE_BALL_ACTION_TYPE,
+    .robot = 1, /* roller */
     .action_name = "dribbleBall",
     .transform = 2, /* lead_pose_50cm */
-    .n_features = SR_MODEL_DRIBBLE_BALL_N_FEATURES,
-    .n_nodes = SR_MODEL_DRIBBLE_BALL_N_NODES,
-    .n_leaves = SR_MODEL_DRIBBLE_BALL_N_LEAVES,
+    .n_features = SR_MODEL_ROLLER_DRIBBLE_BALL_N_FEATURES,
+    .n_nodes = SR_MODEL_ROLLER_DRIBBLE_BALL_N_NODES,
+    .n_leaves = SR_MODEL_ROLLER_DRIBBLE_BALL_N_LEAVES,
     .nodes = nodes,
     .coef = &coef[0][0],
     .x_min = x_min,

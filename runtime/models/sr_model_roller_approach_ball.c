@@ -1,22 +1,22 @@
-/* sr_model_approach_ball.c: the action model of approachBall (action type 2), a model tree.
+/* sr_model_roller_approach_ball.c: the action model of approachBall (action type 2) on the roller robot, a model tree.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make models`.
- * generator: seamless_codegen.models 1, model ABI 1
- * data: soccer_approachBall.lcmlog
+ * generator: seamless_codegen.models 1, model ABI 2
+ * data: roller_approachBall.lcmlog
  *   747 rows, sha256 010a2ac7aba7d0c8761018ed3e5dffdf71d4a1495655553b1bddbaaa1af94626
  * options: sha256 b232916e24e54d7ac15965986ee9e46d20b677c325c7ba371f48573fd2d37d80
  *   {"action":"approachBall","action_type":2,"learner":{"alpha":1e-06,"class":"ModelTreeRegressor","criterion":"linear","max_depth":12,"min_samples_leaf":20,"n_thresholds":64,"prune":false,"smoothing":5.0},"search":{"cv":"KFold(5) on the training rows","cv_mae":0.11224527042781193,"grid":{"prune":[true,false],"smoothing":[0.0,5.0,15.0]},"transforms":["lead_pose_50cm","lead_pose_30cm","pose_to_pose"]},"split":{"seed":0,"test_rows":"floor(n/3)"},"transform":"lead_pose_50cm"}
  * test MAE 0.0891 s on 249 held-out rows (fit on the other 498); these tables are fit on all 747.
  * tree: 29 leaves, 57 nodes; features (lead_pose_50cm): dist, a_goal, a_at_goal, vtra, vtrag */
 
-#include "sr_model_approach_ball.h"
+#include "sr_model_roller_approach_ball.h"
 
-#if SR_MODEL_ABI != 1
-#error "model ABI mismatch: regenerate with make models (sr_model_approach_ball.c was generated for model ABI 1)"
+#if SR_MODEL_ABI != 2
+#error "model ABI mismatch: regenerate with make models (sr_model_roller_approach_ball.c was generated for model ABI 2)"
 #endif
 
 /* { feature, left, right, leaf, threshold }: left when x[feature] <= threshold */
-static const sr_model_node_t nodes[SR_MODEL_APPROACH_BALL_N_NODES] = {
+static const sr_model_node_t nodes[SR_MODEL_ROLLER_APPROACH_BALL_N_NODES] = {
     { 2, 1, 32, -1, 0x1.39d649c10fe6dp-3 }, /* 0: a_at_goal <= 0.15324075336865253, 747 rows */
     { 0, 2, 5, -1, 0x1.2142b4d4a0306p+0 }, /* 1: dist <= 1.129924108419972, 402 rows */
     { 1, 3, 4, -1, 0x1.359dbb7b7b986p+0 }, /* 2: a_goal <= 1.2094380547019639, 60 rows */
@@ -77,7 +77,7 @@ static const sr_model_node_t nodes[SR_MODEL_APPROACH_BALL_N_NODES] = {
 };
 
 /* Leaf models, M5 smoothing folded in: y = c0 + c1 x0 + c2 x1 + ... */
-static const double coef[SR_MODEL_APPROACH_BALL_N_LEAVES][SR_MODEL_APPROACH_BALL_N_FEATURES + 1] = {
+static const double coef[SR_MODEL_ROLLER_APPROACH_BALL_N_LEAVES][SR_MODEL_ROLLER_APPROACH_BALL_N_FEATURES + 1] = {
     { 0x1.b07a4c7198783p+0, 0x1.38c45518ca25ep-4, 0x1.1eba7fe97547cp-2, -0x1.a1d65358fd9e1p-1, 0x1.a47a760d7b27ap-4, -0x1.b786d215b6124p-1 }, /* leaf 0 */
     { 0x1.e0866825fa69fp+1, -0x1.47cfe8d3bd208p-4, -0x1.a5da748505f37p-4, -0x1.f35696dfda0eep-2, -0x1.94b7bc55a6e53p-3, -0x1.113c43b1a129ep+0 }, /* leaf 1 */
     { 0x1.d797e4293794fp+0, 0x1.c7c457b6e79a0p-2, 0x1.a9c00f21505cap-4, -0x1.5b8a5e51d46b6p-1, -0x1.adf87b03a7368p-2, -0x1.e3f5bb0a04f45p-1 }, /* leaf 2 */
@@ -110,14 +110,14 @@ static const double coef[SR_MODEL_APPROACH_BALL_N_LEAVES][SR_MODEL_APPROACH_BALL
 };
 
 /* The training domain: inputs outside it are clamped (and flagged). */
-static const double x_min[SR_MODEL_APPROACH_BALL_N_FEATURES] = {
+static const double x_min[SR_MODEL_ROLLER_APPROACH_BALL_N_FEATURES] = {
     0x1.dad70a17dbf8ap-4, /* dist = 0.1159277338281283 */
     0x1.8c9f732aeed00p-7, /* a_goal = 0.012103968843681034 */
     -0x1.9003b493c4fc3p+1, /* a_at_goal = -3.125113079217017 */
     0x1.de1b9db063fffp-15, /* vtra = 5.699490009469787e-05 */
     0x1.b60aba8b848cdp-10, /* vtrag = 0.0016709972723032874 */
 };
-static const double x_max[SR_MODEL_APPROACH_BALL_N_FEATURES] = {
+static const double x_max[SR_MODEL_ROLLER_APPROACH_BALL_N_FEATURES] = {
     0x1.d938a6fc64ab9p+2, /* dist = 7.394082781293656 */
     0x1.917f011cb9db4p+1, /* a_goal = 3.1366883650077515 */
     0x1.9172fda4ed346p+1, /* a_at_goal = 3.13632174065643 */
@@ -125,14 +125,15 @@ static const double x_max[SR_MODEL_APPROACH_BALL_N_FEATURES] = {
     0x1.332bf9946b0b1p-2, /* vtrag = 0.29997243851063177 */
 };
 
-const sr_model_t sr_model_approach_ball = {
-    .abi = 1,
-    .action_type = SR_MODEL_APPROACH_BALL_ACTION_TYPE,
+const sr_model_t sr_model_roller_approach_ball = {
+    .abi = 2,
+    .action_type = SR_MODEL_ROLLER_APPROACH_BALL_ACTION_TYPE,
+    .robot = 1, /* roller */
     .action_name = "approachBall",
     .transform = 2, /* lead_pose_50cm */
-    .n_features = SR_MODEL_APPROACH_BALL_N_FEATURES,
-    .n_nodes = SR_MODEL_APPROACH_BALL_N_NODES,
-    .n_leaves = SR_MODEL_APPROACH_BALL_N_LEAVES,
+    .n_features = SR_MODEL_ROLLER_APPROACH_BALL_N_FEATURES,
+    .n_nodes = SR_MODEL_ROLLER_APPROACH_BALL_N_NODES,
+    .n_leaves = SR_MODEL_ROLLER_APPROACH_BALL_N_LEAVES,
     .nodes = nodes,
     .coef = &coef[0][0],
     .x_min = x_min,
