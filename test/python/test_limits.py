@@ -35,6 +35,8 @@ COPIES = [
     ("model_nan_duration", train.NAN_DURATION),
     ("model_registry_size", ctypes.sizeof(predict._Registry)),   # ctypes reads its fields
     ("robot_roller", soccer.ROBOTS["roller"]),
+    ("action_time_limit", soccer.ACTION_TIME_LIMIT["roller"]),
+    ("guide_action_time_limit", soccer.ACTION_TIME_LIMIT["guide"]),
     ("robot_guide", soccer.ROBOTS["guide"]),
     ("features_max", features.FEATURES_MAX),
     ("control_period", session.CONTROL_PERIOD),

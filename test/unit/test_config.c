@@ -71,6 +71,10 @@ static void seat_turns_faster(sr_config_t *c) { c->dribble.seat_omega = c->dribb
 static void seat_brakes_harder(sr_config_t *c) { c->dribble.seat_decel = c->dribble.decel_max + 0.1; }
 static void seat_faster(sr_config_t *c) { c->dribble.seat_v = c->dribble.v_turning + 0.1; }
 static void seat_wider_than_capture(sr_config_t *c) { c->dribble.seat_tol = c->tol.capture_radius; }
+static void floor_above_turning(sr_config_t *c) { c->dribble.turn_v_floor = c->dribble.v_turning + 0.1; }
+static void floor_negative(sr_config_t *c) { c->dribble.turn_v_floor = -0.1; }
+static void floor_nan(sr_config_t *c) { c->dribble.turn_v_floor = NAN; }
+static void robot_unknown(sr_config_t *c) { c->soccer_robot = 3; }
 
 static void test_relations(void **state)
 {
@@ -89,11 +93,41 @@ static void test_relations(void **state)
     expect_bad(seat_brakes_harder);
     expect_bad(seat_faster);
     expect_bad(seat_wider_than_capture);
+    expect_bad(floor_above_turning);
+    expect_bad(floor_negative);
+    expect_bad(floor_nan);
+    expect_bad(robot_unknown);
     /* A single planned radius is a valid (degenerate) range. */
     sr_config_t c;
     sr_config_default(&c);
     c.pose.r_min = c.pose.r_max;
     assert_int_equal(sr_config_validate(&c), SR_OK);
+}
+
+/* Each robot's limits are valid; the guide's differ where docs/dribbler.md says. */
+static void test_robots(void **state)
+{
+    (void)state;
+    sr_config_t roller, guide, c;
+    assert_int_equal(sr_config_default(&c), SR_OK);
+    assert_int_equal(sr_config_for_robot(&roller, SR_ROBOT_ROLLER), SR_OK);
+    assert_int_equal(c.soccer_robot, SR_ROBOT_ROLLER); /* the default is the roller robot */
+    assert_true(roller.dribble.omega_max == c.dribble.omega_max &&
+                roller.action_time_limit == c.action_time_limit);
+    assert_int_equal(sr_config_for_robot(&guide, SR_ROBOT_GUIDE), SR_OK);
+    assert_int_equal(sr_config_validate(&guide), SR_OK);
+    assert_int_equal(guide.soccer_robot, SR_ROBOT_GUIDE);
+    assert_true(guide.dribble.omega_max == SR_GUIDE_DRIBBLE_OMEGA_MAX);
+    assert_true(guide.dribble.turn_v_floor == SR_GUIDE_DRIBBLE_TURN_V_FLOOR);
+    assert_true(guide.action_time_limit == SR_GUIDE_ACTION_TIME_LIMIT_S);
+    assert_true(roller.dribble.turn_v_floor == 0.0);
+    assert_int_equal(sr_config_for_robot(&c, 0), SR_E_ROBOT);
+    assert_int_equal(sr_config_for_robot(NULL, SR_ROBOT_GUIDE), SR_E_ARG);
+    assert_string_equal(sr_robot_name(SR_ROBOT_GUIDE), "guide");
+    assert_int_equal(sr_robot_from_name("roller"), SR_ROBOT_ROLLER);
+    assert_int_equal(sr_robot_from_name("tank"), 0);
+    assert_int_equal(sr_robot_from_name(NULL), 0);
+    assert_null(sr_robot_name(7));
 }
 
 int main(void)
@@ -102,6 +136,7 @@ int main(void)
         cmocka_unit_test(test_defaults_valid),
         cmocka_unit_test(test_positive_fields),
         cmocka_unit_test(test_relations),
+        cmocka_unit_test(test_robots),
     };
     return cmocka_run_group_tests_name("config", tests, NULL, NULL);
 }

@@ -67,6 +67,7 @@ static void test_named_values(void **state)
         {"chain_mode_refined", SR_CHAIN_MODE_REFINED},
         {"control_period", SR_CONTROL_PERIOD_S},
         {"action_time_limit", SR_ACTION_TIME_LIMIT_S},
+        {"guide_action_time_limit", SR_GUIDE_ACTION_TIME_LIMIT_S},
         {"dribbler_offset", SR_DRIBBLER_OFFSET},
         {"ball_radius", SR_BALL_RADIUS},
         {"robot_v_max", SR_ROBOT_V_MAX},

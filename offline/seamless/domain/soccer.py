@@ -16,6 +16,9 @@ BALL_RADIUS = 0.11              # [m], a FIFA size-5 ball
 ROBOTS = {"roller": 1,      # a driven roller holds the ball: brakes and turns with it
           "guide": 2}       # the paper's robot: a passive concave ball guide, no driven parts
 DEFAULT_ROBOT = "roller"
+# An action still running after this fails (SR_ACTION_TIME_LIMIT_S, SR_GUIDE_...): the guide
+# robot turns with the ball at 0.2 rad/s, so its dribbles take up to twice as long.
+ACTION_TIME_LIMIT = {"roller": 30.0, "guide": 60.0}
 
 
 def robot_id(name):

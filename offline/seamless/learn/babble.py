@@ -43,7 +43,9 @@ BALL_CLEAR_OF_ROBOT = 0.5    # robot centre to ball [m]: half the chassis diagon
 # 1.5 m with an arbitrary heading is a manoeuvre, not a dribble; the models clamp and flag
 # such inputs, and the experiments draw scenarios from the same domain.
 DRIBBLE_DIST = (1.5, 6.0)
-EPISODE_MAX_TIME = 40.0      # [s] of plant time; a longer episode is logged as failed
+# [s] of plant time; a longer episode is logged as failed: an approach's 10 s at most and
+# the dribble's time limit
+EPISODE_MAX_TIME = {r: 10.0 + limit for r, limit in soccer.ACTION_TIME_LIMIT.items()}
 BATCH = 50                   # --until-stable: episodes between two learning-curve points
 STABLE_MIN = 150             # ... fewest episodes before it may stop
 STABLE_WINDOW = 3            # ... points whose MAE must agree
@@ -78,7 +80,7 @@ def draw(action, seed, index, robot=soccer.DEFAULT_ROBOT):
         goal = Pose(bx, by, phig)      # unused by an approach-only chain
     sc = Scenario(name=f"babble-{action}-{seed}-{index}", domain="soccer",
                   seed=int(rng.integers(0, 2**31)), robot=Pose(rx, ry, phi, v0),
-                  ball=Pose(bx, by), goal=goal, max_time=EPISODE_MAX_TIME,
+                  ball=Pose(bx, by), goal=goal, max_time=EPISODE_MAX_TIME[robot],
                   robot_type=robot)
     return Episode(index, sc, (phig, vtrag))
 

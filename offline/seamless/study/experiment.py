@@ -3,8 +3,8 @@
     seamless experiment --domain soccer --episodes 100 --seed S --json \
         [--robot roller|guide] [--out DIR] [--oracle K] [--profile clean|perturbed] [--jobs 2]
 
-1. Random scenarios, seeded by [SEED_STREAM, seed, index] (the same worlds for either robot
-   and profile): robot, ball and goal anywhere in the area the
+1. Random scenarios, seeded by (seed, index), the same worlds for either robot and
+   profile: robot, ball and goal anywhere in the area the
    models were babbled in (babble.X_HALF x babble.Y_HALF, 1.5 m inside the field's edge),
    the ball 1 to 6 m from the dribbler point, the goal 1.5 to 6 m from the ball (the
    dribble's trained domain), both at least 1 m from the robot's start; random robot and
@@ -67,13 +67,9 @@ TABLE_NAMES = {"clean": "Soccer (Simu.)", "perturbed": "Soccer (Real)"}
 
 APPROACH_DIST = (1.0, 6.0)       # dribbler point to ball [m]
 CLEAR_OF_ROBOT = 1.0             # robot centre to ball and to goal [m]
-EPISODE_MAX_TIME = 60.0          # [s] of plant time (each action fails after 30 s)
+# [s] of plant time: both actions' time limits (30 s each for the roller robot)
+EPISODE_MAX_TIME = {r: 2 * limit for r, limit in soccer.ACTION_TIME_LIMIT.items()}
 FREE_PHIG, FREE_VTRAG = soccer.FREE_ID["phig"], soccer.FREE_ID["vtrag"]
-
-# The first word of every experiment scenario's seed sequence: the experiment's worlds are
-# drawn from [SEED_STREAM, seed, index], clear of babbling's [seed, index] (the training
-# data) and of the soak's stream, so no experiment shares a random stream with training.
-SEED_STREAM = 0x7AB2
 
 RESULT_TIMEOUT = 240.0           # [s] wall, for any one result (an episode takes < 2 s)
 RUN_DEADLINE = 3600.0            # [s] wall, for a whole experiment
@@ -84,7 +80,7 @@ def draw(seed, index, profile_name="clean", profile=None, robot=soccer.DEFAULT_R
     """Scenario `index` of the experiment with `seed` (independent of every other one, and
     the same world for every profile and robot). profile: a Profile instead of
     PROFILES[name]; robot: the robot that plays it."""
-    return draw_from(np.random.default_rng([SEED_STREAM, seed, index]),
+    return draw_from(np.random.default_rng([seed, index]),
                      f"experiment-{robot}-{profile_name}-{seed}-{index:03d}",
                      PROFILES[profile_name] if profile is None else profile, robot)
 
@@ -103,7 +99,7 @@ def draw_from(rng, name, profile, robot=soccer.DEFAULT_ROBOT):
     gphi = rng.uniform(-math.pi, math.pi)
     return Scenario(name=name, domain="soccer",
                     seed=int(rng.integers(0, 2**31)), robot=Pose(rx, ry, phi, 0.0),
-                    ball=Pose(bx, by), goal=Pose(gx, gy, gphi), max_time=EPISODE_MAX_TIME,
+                    ball=Pose(bx, by), goal=Pose(gx, gy, gphi), max_time=EPISODE_MAX_TIME[robot],
                     profile=profile, robot_type=robot)
 
 
@@ -442,7 +438,7 @@ def run(domain="soccer", episodes=100, seed=1, out=None, oracle=ORACLE_DEFAULT_K
     res = {
         "domain": domain, "robot": robot, "profile": profile,
         "profile_values": dict(plant.__dict__),
-        "seed": seed, "seed_stream": [SEED_STREAM, seed, "index"], "episodes": episodes, "jobs": jobs, "out_dir": str(out),
+        "seed": seed, "episodes": episodes, "jobs": jobs, "out_dir": str(out),
         "scenario_dir": str(scen_dir),
         "replay": f"seamless episode {scen_dir}/NNN.json --mode default|greedy|refined --json",
         "table_ii": table,

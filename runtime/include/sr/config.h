@@ -73,6 +73,8 @@ typedef enum {
 #define SR_DRIBBLE_R_MAX 2.0        /* widest planned arc [m] */
 #define SR_DRIBBLE_LEAD 0.3         /* straight run into the goal pose [m] */
 #define SR_DRIBBLE_LOOKAHEAD 0.30   /* curvature averaged over v * this [s] */
+#define SR_DRIBBLE_TURN_V_FLOOR 0.0 /* a curve's speed cap at least this: none, the roller
+                                       turns tighter when slower [m/s] */
 #define SR_DRIBBLE_LOST_S 0.5       /* ball out of the dribbler this long: dribbleBall fails */
 /* Seating the ball. approachBall hands over when the ball centre is within the capture
  * radius, ahead of the pocket; the roller pulls it back onto the plate if the robot neither
@@ -101,8 +103,14 @@ typedef enum {
 #define SR_GUIDE_DRIBBLE_DECEL_MAX 0.40 /* braking with the ball [m/s^2] */
 #define SR_GUIDE_DRIBBLE_R_MIN 1.5      /* tightest planned arc: v_turning / omega_max [m] */
 #define SR_GUIDE_DRIBBLE_R_MAX 5.0      /* widest planned arc: v_aligned / omega_max [m] */
+/* Slowing down does not tighten the guide robot's turn (it holds next to none at a
+ * standstill): a curve tighter than it can follow is driven at v_turning, and wider. */
+#define SR_GUIDE_DRIBBLE_TURN_V_FLOOR 0.3 /* [m/s] */
 #define SR_GUIDE_DRIBBLE_SEAT_OMEGA 0.02 /* yaw rate until the ball is seated [rad/s] */
 #define SR_GUIDE_APPROACH_SETTLE_DECEL 0.3 /* the last metres into the ball [m/s^2] */
+/* Turning at 0.2 rad/s, a dribble whose path turns a full circle takes 31 s for the turns
+ * alone; the worst path of the dribble's domain turns about 2 pi and runs 6 m besides. */
+#define SR_GUIDE_ACTION_TIME_LIMIT_S 60.0 /* an action still running after this fails [s] */
 
 /* ---- post-condition tolerances ------------------------------------------------------- */
 #define SR_TOL_POS 0.05             /* reference point within this of the goal [m] */
@@ -155,7 +163,7 @@ typedef struct {
 
 typedef struct {
     double v_aligned, v_turning, omega_max, accel_max, lost_time;
-    double omega_spin, alpha_max, decel_max, r_min, r_max, lead, lookahead;
+    double omega_spin, alpha_max, decel_max, r_min, r_max, lead, lookahead, turn_v_floor;
     double seat_tol, seat_time, seat_omega, seat_k, seat_decel, seat_v;
 } sr_config_dribble_t;
 

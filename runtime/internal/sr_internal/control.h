@@ -20,6 +20,7 @@ typedef struct {
     double v_turning;  /* holding: top speed at omega_max */
     double omega_max;  /* yaw rate on a path */
     double omega_spin; /* yaw rate turning in place (inside the goal disc) */
+    double turn_v_floor; /* holding: a curve's speed cap is never below this [m/s] */
     double accel, decel, alpha, lat_accel;
     double brake;      /* the deceleration speed profiles plan with: a margin below decel */
     double rim_max, track;       /* outer wheel rim speed, wheel separation */

@@ -33,6 +33,7 @@ void sr_actions_limits(const sr_config_t *cfg, bool holding, sr_actions_limits_t
         lim->v_turning = cfg->dribble.v_turning;
         lim->omega_max = cfg->dribble.omega_max;
         lim->omega_spin = cfg->dribble.omega_spin;
+        lim->turn_v_floor = cfg->dribble.turn_v_floor;
         lim->accel = cfg->dribble.accel_max;
         lim->decel = cfg->dribble.decel_max;
         lim->alpha = cfg->dribble.alpha_max;
@@ -45,6 +46,7 @@ void sr_actions_limits(const sr_config_t *cfg, bool holding, sr_actions_limits_t
         lim->v_turning = cfg->robot.v_max;
         lim->omega_max = cfg->robot.omega_max;
         lim->omega_spin = cfg->robot.omega_max;
+        lim->turn_v_floor = 0.0;
         lim->accel = cfg->robot.accel_max;
         lim->decel = cfg->robot.decel_max;
         lim->alpha = cfg->robot.alpha_max;
@@ -88,8 +90,8 @@ double sr_actions_speed_cap(const sr_actions_limits_t *lim, double kappa)
         /* Below v_turning the turn rate held falls towards omega_spin in place:
          * omega <= omega_spin + (omega_max - omega_spin) v / v_turning. */
         const double slope = (lim->omega_max - lim->omega_spin) / lim->v_turning;
-        if (k > slope)
-            cap = fmin(cap, lim->omega_spin / (k - slope));
+        if (k > slope) /* unless slowing down does not tighten the turn: turn_v_floor */
+            cap = fmin(cap, fmax(lim->omega_spin / (k - slope), lim->turn_v_floor));
     } else if (k > 0.0) {
         cap = fmin(cap, sqrt(lim->lat_accel / k));
     }

@@ -39,6 +39,7 @@ sr_status sr_config_default(sr_config_t *cfg)
         .r_max = SR_DRIBBLE_R_MAX,
         .lead = SR_DRIBBLE_LEAD,
         .lookahead = SR_DRIBBLE_LOOKAHEAD,
+        .turn_v_floor = SR_DRIBBLE_TURN_V_FLOOR,
         .seat_tol = SR_DRIBBLE_SEAT_TOL,
         .seat_time = SR_DRIBBLE_SEAT_S,
         .seat_omega = SR_DRIBBLE_SEAT_OMEGA,
@@ -95,7 +96,9 @@ sr_status sr_config_for_robot(sr_config_t *cfg, int32_t robot)
         cfg->dribble.r_min = SR_GUIDE_DRIBBLE_R_MIN;
         cfg->dribble.r_max = SR_GUIDE_DRIBBLE_R_MAX;
         cfg->dribble.seat_omega = SR_GUIDE_DRIBBLE_SEAT_OMEGA;
+        cfg->dribble.turn_v_floor = SR_GUIDE_DRIBBLE_TURN_V_FLOOR;
         cfg->approach.settle_decel = SR_GUIDE_APPROACH_SETTLE_DECEL;
+        cfg->action_time_limit = SR_GUIDE_ACTION_TIME_LIMIT_S;
     }
     return SR_OK;
 }
@@ -157,7 +160,8 @@ sr_status sr_config_validate(const sr_config_t *cfg)
         || d->accel_max > r->accel_max || d->decel_max > r->decel_max
         || d->omega_spin > d->omega_max || d->alpha_max > r->alpha_max
         || a->settle_decel > d->decel_max || d->seat_omega > d->omega_spin
-        || d->seat_decel > d->decel_max || d->seat_v > d->v_turning)
+        || d->seat_decel > d->decel_max || d->seat_v > d->v_turning
+        || !(d->turn_v_floor >= 0.0) || d->turn_v_floor > d->v_turning)
         return SR_E_CONFIG;
     /* Planned turning radii: an ordered, non-empty range. */
     if (p->r_min > p->r_max || d->r_min > d->r_max)

@@ -50,6 +50,7 @@
     X(chain_mode_refined, SR_CHAIN_MODE_REFINED)                    \
     X(control_period, cfg.dt)                                       \
     X(action_time_limit, cfg.action_time_limit)                     \
+    X(guide_action_time_limit, SR_GUIDE_ACTION_TIME_LIMIT_S)        \
     X(dribbler_offset, SR_DRIBBLER_OFFSET)                          \
     X(ball_radius, SR_BALL_RADIUS)                                  \
     X(robot_v_max, cfg.robot.v_max)                                 \
