@@ -130,7 +130,8 @@ def _cmd_babble_all(args):
     if again is not None:
         return again
     for s in models.babble_all(jobs=args.jobs, only=args.action, robot=args.robot):
-        print(f"{s.get('robot') or s['domain']} {s['action']}: {s['episodes']} episodes in {s['wall_time_s']:.1f} s wall "
+        print(f"{s.get('robot') or s['domain']} {s['action']}: {s['episodes']} episodes in "
+              f"{s['wall_time_s']:.1f} s wall "
               f"({s['jobs']} simulators), {s['rows']} rows, {s['failed']} failed -> {s['log']}")
     return 0
 
@@ -161,9 +162,8 @@ def _cmd_models(args):
     figures = [f for f in models.manifest()
                if args.robot is None or f.get("robot") == args.robot]
     if args.json:
-        print(json.dumps([{k: f.get(k) for k in ("robot", "action", "n", "gathering_wall_time_s",
-                                            "test_mae_s", "leaves")} for f in figures],
-                         indent=2))
+        keys = ("robot", "action", "n", "gathering_wall_time_s", "test_mae_s", "leaves")
+        print(json.dumps([{k: f.get(k) for k in keys} for f in figures], indent=2))
     else:
         print(models.table(figures))
     return 0

@@ -34,6 +34,8 @@ def run(paths=None, json_out=False, modes=MODES, robots=None):
     else:
         print(table(results))
         print(summary(results))
+        for line in not_refined(results):
+            print(line)
         print(f"\nexecution events logged in {out_dir}/<scenario>.<robot>.<mode>.lcmlog")
     return 0 if all(r["success"] for r in results) else 1
 
@@ -56,13 +58,27 @@ def table(results):
         phig, vtrag = free.get("phig"), free.get("vtrag")
         wall = r["refinement_wall_time"]
         lines.append(
-            f"{r['scenario']:<20}{r.get('robot', '-'):<8}{r['mode']:<9}{cells}{r['total_executed_duration']:>8.2f} s"
+            f"{r['scenario']:<20}{r.get('robot', '-'):<8}{r['mode']:<9}{cells}"
+            f"{r['total_executed_duration']:>8.2f} s"
             f"{'-' if phig is None else f'{phig:.2f}':>8}"
             f"{'-' if vtrag is None else f'{vtrag:.2f}':>7}"
             f"{'-' if wall is None else f'{wall * 1e3:.1f} ms':>9}"
             f"{'-' if err is None else f'{err:.2f} m':>12}  "
             f"{'yes' if r['success'] else 'NO'}")
     return "\n".join(lines)
+
+
+def not_refined(results):
+    """One line per robot and mode whose refinement did not run in some scenario, and why
+    (the episodes' refinement_summary): else the table's equal times say nothing."""
+    seen = {}
+    for r in results:
+        why = r.get("refinement_summary")
+        if any(a["refinement"]["outcome"] in ("did_not_run", "no_report")
+               for a in r["actions"]):
+            seen.setdefault((r.get("robot"), r["mode"]), (r["scenario"], why))
+    return [f"{robot}, {mode} (e.g. {name}): {why}" for (robot, mode), (name, why)
+            in seen.items()]
 
 
 def summary(results):
