@@ -4,8 +4,8 @@ Each model becomes runtime/models/sr_model_<action>.{c,h} (sr_model_<robot>_<act
 model of one soccer robot): `static const` node, coefficient and domain tables sized by
 generated macros, read by the one evaluator in runtime/src/model/model.c. An index,
 sr_models.{c,h}, lists them for sr_model_registry_init: all of them, and one list per
-soccer robot (its models and those of no robot), so a program links one robot's alone. The output is a pure function of the models (emit.py): exact
-hex-float literals with the shortest round-trip decimal beside them in a comment for the
+soccer robot (its models and those of no robot), so a program links one robot's alone.
+The output is a pure function of the models (emit.py): exact hex-float literals with the shortest round-trip decimal beside them in a comment for the
 reader; models in the order of their action type; the banner names the generator version,
 the sha256 of the training rows and of the options, and how to regenerate; every file checks
 SR_MODEL_ABI, so tables generated for another layout stop the build.
@@ -27,9 +27,14 @@ INDEX = "sr_models"
 PATTERNS = ("sr_model_*.[ch]", INDEX + ".[ch]")
 
 
+def _robot(m):
+    """The soccer robot a model was learned on, or None (a model object may lack it)."""
+    return getattr(m, "robot", None)
+
+
 def _model_banner(m, filename, abi):
     t = m.tree
-    robot = getattr(m, "robot", None)
+    robot = _robot(m)
     of = f" on the {robot} robot" if robot else ""
     return GENERATOR.banner(filename, f"the action model of {m.action.name} (action type "
                              f"{m.action.type}){of}, a model tree.", [
@@ -46,7 +51,7 @@ def _model_banner(m, filename, abi):
 
 def symbol(m):
     """The C name of a model's table (and the stem of its files): its robot's, if any."""
-    robot = getattr(m, "robot", None)
+    robot = _robot(m)
     return f"sr_model_{robot}_{m.action.c_name}" if robot else f"sr_model_{m.action.c_name}"
 
 
@@ -55,7 +60,7 @@ def model_files(m, robots=None, abi=MODEL_ABI):
     (needed for a model of one). abi is for the test of the ABI lock only."""
     t = m.tree
     base = symbol(m)
-    robot = getattr(m, "robot", None)
+    robot = _robot(m)
     if robot and robot not in (robots or {}):
         raise ValueError(f"{m.action.name}: unknown robot {robot!r} (robots: "
                          f"{sorted(robots or {})})")
@@ -125,19 +130,19 @@ def index_files(models, robots=None, abi=MODEL_ABI):
     """{filename: text} of the lists of models, for sr_model_registry_init: every model
     (sr_models_all), and per robot of robots ({name: id}) its own and those of no robot
     (sr_models_<robot>)."""
-    models = sorted(models, key=lambda m: (m.action.type, getattr(m, "robot", None) or ""))
-    keys = [(m.action.type, getattr(m, "robot", None)) for m in models]
+    models = sorted(models, key=lambda m: (m.action.type, _robot(m) or ""))
+    keys = [(m.action.type, _robot(m)) for m in models]
     if len(set(keys)) != len(keys):
         raise ValueError(f"two models for one action type: {keys}")
     bases = [symbol(m) for m in models]
     lists = {"all": (bases, "SR_MODELS_COUNT",
                      "Every model, in the order of their action type, then a NULL.")}
     for robot in robots or {}:
-        own = [symbol(m) for m in models if getattr(m, "robot", None) in (None, robot)]
+        own = [symbol(m) for m in models if _robot(m) in (None, robot)]
         lists[robot] = (own, f"SR_MODELS_{robot.upper()}_COUNT",
                         f"The {robot} robot's models and those of no robot, then a NULL.")
     listing = [f"{m.action.name} (type {m.action.type})"
-               f"{' on ' + m.robot if getattr(m, 'robot', None) else ''}: data sha256 "
+               f"{' on ' + _robot(m) if _robot(m) else ''}: data sha256 "
                f"{m.data_sha256}" for m in models] or \
         ["no models: no action has been trained yet"]
     h = [GENERATOR.banner(INDEX + ".h", "every generated action model, for sr_model_registry_init.",

@@ -8,9 +8,9 @@ from pathlib import Path
 
 from seamless.domain.scenario import ScenarioError
 from seamless.domain.soccer import DEFAULT_ROBOT, ROBOTS
+from seamless.run import netns
 
 ROBOT_NAMES = list(ROBOTS)
-from seamless.run import netns
 
 INT64_MAX = 2**63 - 1   # sr_runtime's --refine-evals, --refine-deadline-us: int64 counts >= 1
                         # (parse_count in runtime/src/bridge/main.c)

@@ -26,7 +26,7 @@ from seamless.domain import soccer
 from seamless.domain.scenario import parse
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME
-from soccer_states import state
+from soccer_states import state, stop_runtime
 
 N_TICKS = 300              # 3 s of states at 100 Hz
 PERIOD = 0.010
@@ -250,10 +250,6 @@ try:
         wall_s=round(time.monotonic() - T0, 2),
     )
 finally:
-    proc.terminate()
-    try:
-        proc.wait(timeout=3)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+    stop_runtime(proc)
 print(json.dumps(out))
 sys.exit(0)

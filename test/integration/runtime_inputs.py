@@ -14,7 +14,7 @@ from seamless.domain import soccer
 from seamless.domain.scenario import parse
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME
-from soccer_states import state
+from soccer_states import state, stop_runtime, wait as wait_on
 
 sr = import_lcm_types()
 lc = lcm.LCM("udpm://239.255.76.67:7667?ttl=0")
@@ -32,12 +32,7 @@ def pump(seconds):
 
 
 def wait(cond, seconds, what):
-    end = time.monotonic() + seconds
-    while not cond():
-        if time.monotonic() > end or proc.poll() is not None:
-            what = what() if callable(what) else what
-            raise SystemExit(f"timed out waiting for {what} (runtime rc={proc.poll()})")
-        lc.handle_timeout(5)
+    wait_on(lc, proc, cond, seconds, what)
 
 
 try:
@@ -110,10 +105,6 @@ try:
     out["resumed"] = True
     out["alive_at_end"] = proc.poll() is None
 finally:
-    proc.terminate()
-    try:
-        proc.wait(timeout=3)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+    stop_runtime(proc)
 print(json.dumps(out))
 sys.exit(0)

@@ -5,7 +5,6 @@ then drives its own robot's states. Prints one JSON object; test_runtime_robot.p
 import json
 import subprocess
 import sys
-import time
 
 import lcm
 
@@ -13,7 +12,7 @@ from seamless.domain import soccer
 from seamless.domain.scenario import parse
 from seamless.native import import_lcm_types
 from seamless.paths import SR_RUNTIME
-from soccer_states import state
+from soccer_states import state, stop_runtime, wait as wait_on
 
 sr = import_lcm_types()
 lc = lcm.LCM("udpm://239.255.76.67:7667?ttl=0")
@@ -29,11 +28,7 @@ proc = subprocess.Popen([str(SR_RUNTIME), "--quiet", "--robot", "guide"],
 
 
 def wait(cond, seconds, what):
-    end = time.monotonic() + seconds
-    while not cond():
-        if time.monotonic() > end or proc.poll() is not None:
-            raise SystemExit(f"timed out waiting for {what} (runtime rc={proc.poll()})")
-        lc.handle_timeout(5)
+    wait_on(lc, proc, cond, seconds, what)
 
 
 try:
@@ -64,10 +59,6 @@ try:
     except SessionError as exc:
         out["session_refused"] = str(exc)
 finally:
-    proc.terminate()
-    try:
-        proc.wait(timeout=3)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+    stop_runtime(proc)
 print(json.dumps(out))
 sys.exit(0)

@@ -1,5 +1,9 @@
-"""Soccer states as a plant sends them (plant time: tick control periods), for the scripts
-that feed sr_runtime without a simulator (runtime_inputs.py, garbage_burst.py)."""
+"""Soccer states as a plant sends them (plant time: tick control periods), and the waiting
+for and stopping of the runtime process, for the scripts that feed sr_runtime without a
+simulator (runtime_inputs.py, runtime_robot.py, garbage_burst.py)."""
+import subprocess
+import time
+
 from seamless.native import import_lcm_types
 
 
@@ -14,3 +18,23 @@ def state(tick, epoch, **over):
     for k, v in over.items():
         setattr(s, k, v)
     return s
+
+
+def wait(lc, proc, cond, seconds, what):
+    """Handle lc's messages until cond() holds; SystemExit naming `what` (a string or a
+    callable giving one) after `seconds`, or at once if the runtime process has ended."""
+    end = time.monotonic() + seconds
+    while not cond():
+        if time.monotonic() > end or proc.poll() is not None:
+            what = what() if callable(what) else what
+            raise SystemExit(f"timed out waiting for {what} (runtime rc={proc.poll()})")
+        lc.handle_timeout(5)
+
+
+def stop_runtime(proc):
+    """SIGTERM the runtime process, SIGKILL it if it has not ended within 3 s."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=3)
+    except subprocess.TimeoutExpired:
+        proc.kill()

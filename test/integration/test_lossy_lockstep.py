@@ -32,7 +32,6 @@ def test_every_episode_completes_through_5_percent_loss_as_without(observed):
     # Every loss is made up for by a resend, except that an episode's last exchange may be
     # lost after the runtime has reported the chain done (on its status channel, not through
     # the relay) and the session has paused the simulator: nothing is left to resend then.
-    # Measured: 1574 to 1578 resends for the same 1577 losses.
     assert sum(b["link"]["states_resent"] for b in lossy) >= sum(dropped) - len(lossy)
     assert sum(b["link"]["commands_resent"] for b in lossy) > 0
     # Without loss a resend is rare (a late process on a loaded machine), never lost.
